@@ -1,0 +1,3 @@
+# Warnings for chop's own code, linked privately so consumers never inherit them.
+add_library(chop_warnings INTERFACE)
+target_compile_options(chop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)

@@ -1,0 +1,85 @@
+#include "diag/diagnostic.h"
+
+#include <algorithm>
+
+namespace chop::diag {
+
+SourceFile::SourceFile(std::string name, std::string text)
+    : name_(std::move(name)), text_(std::move(text)) {
+  line_starts_.push_back(0);
+  for (uint32_t i = 0; i < text_.size(); ++i)
+    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+}
+
+SourceFile::LineCol SourceFile::line_col(uint32_t offset) const {
+  auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+  auto line = static_cast<uint32_t>(it - line_starts_.begin());
+  return {line, offset - line_starts_[line - 1] + 1};
+}
+
+std::string_view SourceFile::line_text(uint32_t line) const {
+  if (line == 0 || line > line_starts_.size()) return {};
+  uint32_t begin = line_starts_[line - 1];
+  uint32_t end = line < line_starts_.size() ? line_starts_[line] : static_cast<uint32_t>(text_.size());
+  std::string_view s(text_.data() + begin, end - begin);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+SourceFile::LineCol SourcePos::line_col() const {
+  return file ? file->line_col(offset) : SourceFile::LineCol{0, 0};
+}
+
+std::string SourcePos::to_string() const {
+  if (!file) return "<input>";
+  auto lc = line_col();
+  return file->name() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column);
+}
+
+static const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::NOTE: return "note";
+    case Severity::WARNING: return "warning";
+    case Severity::ERROR: return "error";
+  }
+  return "error";
+}
+
+std::string render(const Diagnostic& d) {
+  std::string out = d.pos.to_string() + ": " + severity_name(d.severity) + ": " + d.message + "\n";
+  if (d.pos.known()) {
+    auto lc = d.pos.line_col();
+    std::string_view line = d.pos.file->line_text(lc.line);
+    // Very long lines (minified or generated input) are cut around the column.
+    constexpr std::size_t kMaxShown = 160;
+    std::size_t col = lc.column - 1;
+    std::size_t start = 0;
+    if (line.size() > kMaxShown && col > kMaxShown / 2) start = col - kMaxShown / 2;
+    std::string_view shown = line.substr(start, kMaxShown);
+    std::string text;
+    for (char c : shown) text += (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f ? '?' : c;
+    out += "  " + text + "\n  ";
+    for (std::size_t i = start; i < col && i - start < shown.size(); ++i) out += line[i] == '\t' ? '\t' : ' ';
+    out += "^\n";
+  }
+  for (const auto& c : d.context) out += "  " + c + "\n";
+  return out;
+}
+
+InputError::InputError(Diagnostic d) : std::runtime_error(d.pos.to_string() + ": " + d.message), diagnostic_(std::move(d)) {}
+
+void fail(const SourcePos& pos, std::string message) {
+  throw InputError(Diagnostic{Severity::ERROR, pos, std::move(message), {}});
+}
+
+void DiagnosticSink::warn(const SourcePos& pos, std::string message, std::vector<std::string> context) {
+  items_.push_back({Severity::WARNING, pos, std::move(message), std::move(context)});
+}
+void DiagnosticSink::note(const SourcePos& pos, std::string message, std::vector<std::string> context) {
+  items_.push_back({Severity::NOTE, pos, std::move(message), std::move(context)});
+}
+std::size_t DiagnosticSink::count(Severity s) const {
+  return static_cast<std::size_t>(std::count_if(items_.begin(), items_.end(), [s](const Diagnostic& d) { return d.severity == s; }));
+}
+
+}  // namespace chop::diag

@@ -1,0 +1,102 @@
+// Symbols and terms. Every name is interned to an integer; every term is hash-consed,
+// so two ground terms are equal exactly when their ids are equal.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace chop::lang {
+
+using SymbolId = uint32_t;
+using TermId = uint32_t;
+
+class SymbolTable {
+public:
+  SymbolId intern(std::string_view name);
+  // Returns UINT32_MAX when the name was never interned.
+  SymbolId find(std::string_view name) const;
+  const std::string& name(SymbolId id) const { return names_[id]; }
+  std::size_t size() const { return names_.size(); }
+
+private:
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, SymbolId> ids_;
+};
+
+enum class TermKind : uint8_t {
+  NIL,     // the empty list, also written nil
+  SYMBOL,  // a constant: a = symbol id
+  NUMBER,  // a double: num
+  CONS,    // a list cell: a = head, b = tail
+  VAR,     // a clause variable: a = its index in the clause
+  CALL,    // (call f args...): a = function symbol id (as written), b = argument list
+};
+
+struct TermNode {
+  TermKind kind;
+  bool ground;  // no VAR anywhere inside (CALL counts as ground when its arguments are)
+  uint32_t a;
+  uint32_t b;
+  double num;
+};
+
+// The store of all terms of a domain and its problems. Term ids stay valid for the
+// store's lifetime.
+class TermStore {
+public:
+  TermStore();
+
+  static constexpr TermId kNil = 0;
+
+  TermId symbol(SymbolId s);
+  TermId number(double v);
+  TermId cons(TermId head, TermId tail);
+  TermId var(uint32_t index);
+  TermId call(SymbolId function, TermId args);
+  TermId list(const std::vector<TermId>& items, TermId tail = kNil);
+
+  const TermNode& node(TermId t) const { return nodes_[t]; }
+  TermKind kind(TermId t) const { return nodes_[t].kind; }
+  bool ground(TermId t) const { return nodes_[t].ground; }
+  bool is_list(TermId t) const { return t == kNil || nodes_[t].kind == TermKind::CONS; }
+  TermId head(TermId t) const { return nodes_[t].a; }
+  TermId tail(TermId t) const { return nodes_[t].b; }
+  SymbolId symbol_of(TermId t) const { return nodes_[t].a; }
+  double number_of(TermId t) const { return nodes_[t].num; }
+
+  // Elements of a proper or dotted list; `tail` receives what ends it (kNil if proper).
+  std::vector<TermId> elements(TermId list, TermId* tail = nullptr) const;
+
+  SymbolTable& symbols() { return symbols_; }
+  const SymbolTable& symbols() const { return symbols_; }
+  std::size_t size() const { return nodes_.size(); }
+
+private:
+  struct Key {
+    TermKind kind;
+    uint32_t a, b;
+    uint64_t bits;
+    bool operator==(const Key& o) const { return kind == o.kind && a == o.a && b == o.b && bits == o.bits; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      uint64_t h = (static_cast<uint64_t>(k.a) * 0x9E3779B97F4A7C15ull) ^ (static_cast<uint64_t>(k.b) * 0xC2B2AE3D27D4EB4Full) ^ k.bits ^ static_cast<uint64_t>(k.kind);
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  TermId intern(const TermNode& n);
+
+  std::vector<TermNode> nodes_;
+  std::unordered_map<Key, TermId, KeyHash> index_;
+  std::vector<TermId> symbol_terms_;  // symbol id -> its constant term, or 0 when not made yet
+  std::vector<TermId> var_terms_;     // variable index -> its term
+  SymbolTable symbols_;
+};
+
+// Java's Double.toString, which JSHOP2 uses for every number it prints.
+std::string format_number(double v);
+
+}  // namespace chop::lang

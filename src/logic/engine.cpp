@@ -1,0 +1,384 @@
+#include "logic/engine.h"
+
+namespace chop::logic {
+
+using lang::ExprKind;
+using lang::TermKind;
+using lang::TermStore;
+
+namespace {
+constexpr uint32_t kBacktrack = UINT32_MAX - 2;  // the alternatives of a choicepoint ran out
+}
+
+Engine::Engine(const lang::Domain& domain, lang::TermStore& terms, const FunctionTable& functions, state::State& state)
+    : domain_(domain), terms_(terms), functions_(functions), state_(state) {
+  cells_.reserve(1024);
+  trail_.reserve(1024);
+  arena_.reserve(1024);
+  choicepoints_.reserve(256);
+}
+
+void Engine::restore(const Mark& m) {
+  while (trail_.size() > m.trail) {
+    cells_[trail_.back().cell] = trail_.back().old;
+    trail_.pop_back();
+  }
+  cells_.resize(m.cells);
+  arena_.resize(m.arena);
+  choicepoints_.resize(m.choicepoints);
+  while (!barriers_.empty() && barriers_.back() >= m.choicepoints) barriers_.pop_back();
+}
+
+uint32_t Engine::alloc_frame(uint32_t n) {
+  auto base = static_cast<uint32_t>(cells_.size());
+  cells_.resize(cells_.size() + n);
+  return base;
+}
+
+Engine::Deref Engine::deref(TermId t, uint32_t f) const {
+  while (true) {
+    const lang::TermNode& n = terms_.node(t);
+    if (n.kind != TermKind::VAR || f == kFreeFrame) return {t, f};
+    const Binding& b = cells_[f + n.a];
+    if (b.term == kUnbound) return {t, f};
+    t = b.term;
+    f = b.frame;
+  }
+}
+
+bool Engine::unbound_var(const Deref& d) const { return terms_.kind(d.term) == TermKind::VAR && d.frame != kFreeFrame; }
+uint32_t Engine::cell_of(const Deref& d) const { return d.frame + terms_.node(d.term).a; }
+
+void Engine::set_cell(uint32_t cell, Binding b) {
+  trail_.push_back({cell, cells_[cell]});
+  cells_[cell] = b;
+}
+
+void Engine::bind(uint32_t frame, uint32_t index, TermId value) {
+  set_cell(frame + index, Binding{value, terms_.ground(value) ? 0u : kFreeFrame});
+}
+
+bool Engine::unify(TermId a, uint32_t fa, TermId b, uint32_t fb) {
+  // Pending pairs live in a member vector: unify never re-enters itself.
+  auto& todo = unify_todo_;
+  todo.clear();
+  UnifyPair p{a, fa, b, fb};
+  while (true) {
+    Deref x = deref(p.a, p.fa), y = deref(p.b, p.fb);
+    bool matched = true;
+    const lang::TermNode& nx = terms_.node(x.term);
+    const lang::TermNode& ny = terms_.node(y.term);
+    if (x.term == y.term && (nx.ground || x.frame == y.frame)) {
+      // identical
+    } else if (nx.kind == TermKind::VAR) {
+      // A wildcard from the task network matches anything; a variable never binds to one.
+      if (x.frame != kFreeFrame && !(ny.kind == TermKind::VAR && y.frame == kFreeFrame))
+        set_cell(cell_of(x), Binding{y.term, ny.ground ? 0u : y.frame});
+    } else if (ny.kind == TermKind::VAR) {
+      if (y.frame != kFreeFrame) set_cell(cell_of(y), Binding{x.term, nx.ground ? 0u : x.frame});
+    } else if (nx.kind == TermKind::CALL || ny.kind == TermKind::CALL) {
+      TermId vx = nx.kind == TermKind::CALL ? resolve(x.term, x.frame) : x.term;
+      TermId vy = ny.kind == TermKind::CALL ? resolve(y.term, y.frame) : y.term;
+      todo.push_back({vx, x.frame, vy, y.frame});
+    } else if (nx.ground && ny.ground) {
+      matched = false;  // hash-consed: different ids, different terms
+    } else if (nx.kind == TermKind::CONS && ny.kind == TermKind::CONS) {
+      todo.push_back({nx.b, x.frame, ny.b, y.frame});
+      todo.push_back({nx.a, x.frame, ny.a, y.frame});
+    } else {
+      matched = false;
+    }
+    if (!matched) return false;
+    if (todo.empty()) return true;
+    p = todo.back();
+    todo.pop_back();
+  }
+}
+
+TermId Engine::resolve(TermId t, uint32_t frame) {
+  Deref d = deref(t, frame);
+  const lang::TermNode& n = terms_.node(d.term);
+  if (n.ground) return d.term;
+  switch (n.kind) {
+    case TermKind::VAR: return d.term;
+    case TermKind::CALL: {
+      TermId args = resolve(n.b, d.frame);
+      std::vector<TermId> values;
+      TermId tail;
+      values = terms_.elements(args, &tail);
+      for (TermId v : values)
+        if (!terms_.ground(v))
+          throw EvalError("call to '" + terms_.symbols().name(n.a) + "' with an unbound argument");
+      TermId result = call_function(terms_, functions_, terms_.symbols().name(n.a), values);
+      return result;
+    }
+    case TermKind::CONS: {
+      std::vector<TermId> heads;
+      TermId cur = d.term;
+      uint32_t f = d.frame;
+      while (true) {
+        Deref c = deref(cur, f);
+        const lang::TermNode& cn = terms_.node(c.term);
+        if (cn.kind != TermKind::CONS || cn.ground) {
+          TermId tail = resolve(c.term, c.frame);
+          return terms_.list(heads, tail);
+        }
+        heads.push_back(resolve(cn.a, c.frame));
+        cur = cn.b;
+        f = c.frame;
+      }
+    }
+    default: return d.term;
+  }
+}
+
+double Engine::eval_number(TermId t, uint32_t frame, const char* what) {
+  TermId v = resolve(t, frame);
+  if (terms_.kind(v) != TermKind::NUMBER) throw EvalError(std::string(what) + " is not a number");
+  return terms_.number_of(v);
+}
+
+uint32_t Engine::push_goal(GoalKind k, const Expr* e, uint32_t frame, uint32_t aux, uint32_t next) {
+  arena_.push_back({k, e, frame, aux, next});
+  return static_cast<uint32_t>(arena_.size() - 1);
+}
+
+uint32_t Engine::push_cp(CpKind k, uint32_t cont) {
+  Choicepoint cp;
+  cp.kind = k;
+  cp.trail = trail_.size();
+  cp.cells = cells_.size();
+  cp.arena = arena_.size();
+  cp.cont = cont;
+  choicepoints_.push_back(cp);
+  return static_cast<uint32_t>(choicepoints_.size() - 1);
+}
+
+bool Engine::solve(const Expr& e, uint32_t frame, bool first_only) {
+  uint32_t b = push_cp(CpKind::BARRIER, kDone);
+  barriers_.push_back(b);
+  uint32_t k = first_only ? push_goal(GoalKind::CUT_TO, nullptr, 0, b, kDone) : kDone;
+  uint32_t r = run(push_goal(GoalKind::EXPR, &e, frame, 0, k));
+  if (r == kDone) ++stats_.solutions;
+  return r == kDone;
+}
+
+bool Engine::next() {
+  uint32_t r = run(backtrack());
+  if (r == kDone) ++stats_.solutions;
+  return r == kDone;
+}
+
+uint32_t Engine::run(uint32_t g) {
+  while (g != kDone && g != kFail) {
+    Goal goal = arena_[g];
+    g = step(goal);
+  }
+  return g;
+}
+
+uint32_t Engine::step(const Goal& g) {
+  switch (g.kind) {
+    case GoalKind::SOFTCUT:
+      if (g.aux < choicepoints_.size() && choicepoints_[g.aux].kind == CpKind::AXIOM_BRANCH) choicepoints_[g.aux].disabled = true;
+      return g.next;
+    case GoalKind::CUT_TO:
+      choicepoints_.resize(g.aux + 1);
+      return g.next;
+    case GoalKind::CUT_FAIL:
+      choicepoints_.resize(g.aux);
+      return backtrack();
+    case GoalKind::NOT: {
+      uint32_t c = push_cp(CpKind::NOT_ALT, g.next);
+      uint32_t cf = push_goal(GoalKind::CUT_FAIL, nullptr, 0, c, kDone);
+      return push_goal(GoalKind::EXPR, g.expr, g.frame, 0, cf);
+    }
+    case GoalKind::EXPR: break;
+  }
+  const Expr& e = *g.expr;
+  switch (e.kind) {
+    case ExprKind::AND: {
+      uint32_t k = g.next;
+      for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) k = push_goal(GoalKind::EXPR, &*it, g.frame, 0, k);
+      return k;
+    }
+    case ExprKind::ATOM: {
+      uint32_t r = prove_atom(e.term, g.frame, g.next);
+      return r == kBacktrack ? backtrack() : r;
+    }
+    case ExprKind::VAR_ATOM: {
+      Deref d = deref(e.term, g.frame);
+      if (terms_.kind(d.term) != TermKind::CONS || terms_.kind(terms_.head(d.term)) != TermKind::SYMBOL)
+        throw EvalError("a variable used as an atom is not bound to an atom");
+      uint32_t r = prove_atom(d.term, d.frame, g.next);
+      return r == kBacktrack ? backtrack() : r;
+    }
+    case ExprKind::OR:
+    case ExprKind::IMPLY: {
+      if (e.children.empty()) return backtrack();
+      uint32_t c = push_cp(CpKind::OR, g.next);
+      choicepoints_[c].expr = &e;
+      choicepoints_[c].frame = g.frame;
+      choicepoints_[c].cursor = 1;
+      if (e.kind == ExprKind::IMPLY) return push_goal(GoalKind::NOT, &e.children[0], g.frame, 0, g.next);
+      return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, g.next);
+    }
+    case ExprKind::NOT: {
+      uint32_t c = push_cp(CpKind::NOT_ALT, g.next);
+      uint32_t cf = push_goal(GoalKind::CUT_FAIL, nullptr, 0, c, kDone);
+      return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, cf);
+    }
+    case ExprKind::FORALL: {
+      // forall Y Z  ==  not (Y and not Z)
+      uint32_t c = push_cp(CpKind::NOT_ALT, g.next);
+      uint32_t cf = push_goal(GoalKind::CUT_FAIL, nullptr, 0, c, kDone);
+      uint32_t nz = push_goal(GoalKind::NOT, &e.children[1], g.frame, 0, cf);
+      return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, nz);
+    }
+    case ExprKind::ASSIGN: {
+      TermId v = resolve(e.term, g.frame);
+      bind(g.frame, e.var, v);
+      return g.next;
+    }
+    case ExprKind::CALL: {
+      TermId v = resolve(e.term, g.frame);
+      return v == TermStore::kNil ? backtrack() : g.next;
+    }
+  }
+  return backtrack();
+}
+
+uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
+  uint32_t c = push_cp(CpKind::STATE_ATOM, cont);
+  Choicepoint& cp = choicepoints_[c];
+  cp.pattern = pattern;
+  cp.frame = frame;
+  lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
+  TermId args = terms_.tail(pattern);
+  cp.by_arg = false;
+  cp.cursor = state::kNoSlot;
+  if (args != TermStore::kNil) {
+    Deref a1 = deref(terms_.head(args), frame);
+    if (terms_.ground(a1.term)) {
+      cp.by_arg = true;
+      cp.cursor = state_.first_with_arg(pred, a1.term);
+    }
+  }
+  if (!cp.by_arg) cp.cursor = state_.first(pred);
+  return try_state_atoms(c);
+}
+
+uint32_t Engine::try_state_atoms(uint32_t c) {
+  Choicepoint& cp = choicepoints_[c];
+  uint32_t slot = cp.cursor;
+  while (slot != state::kNoSlot) {
+    uint32_t following = cp.by_arg ? state_.next_with_arg(slot) : state_.next(slot);
+    ++stats_.atom_checks;
+    if (unify(cp.pattern, cp.frame, state_.atom_at(slot), 0)) {
+      cp.cursor = following;
+      return cp.cont;
+    }
+    while (trail_.size() > cp.trail) {
+      cells_[trail_.back().cell] = trail_.back().old;
+      trail_.pop_back();
+    }
+    slot = following;
+  }
+  cp.kind = CpKind::AXIOM;
+  cp.cursor = 0;
+  return try_axioms(c);
+}
+
+uint32_t Engine::try_axioms(uint32_t c) {
+  lang::SymbolId pred = terms_.symbol_of(terms_.head(choicepoints_[c].pattern));
+  auto it = domain_.axioms_by_pred.find(pred);
+  if (it != domain_.axioms_by_pred.end()) {
+    const auto& list = it->second;
+    while (choicepoints_[c].cursor < list.size()) {
+      const lang::Axiom& ax = domain_.axioms[list[choicepoints_[c].cursor++]];
+      uint32_t frame = alloc_frame(ax.vars.count());
+      ++stats_.atom_checks;
+      if (unify(choicepoints_[c].pattern, choicepoints_[c].frame, ax.head, frame)) {
+        uint32_t b = push_cp(CpKind::AXIOM_BRANCH, choicepoints_[c].cont);
+        Choicepoint& bcp = choicepoints_[b];
+        bcp.axiom = list[choicepoints_[c].cursor - 1];
+        bcp.axiom_frame = frame;
+        bcp.cursor = 1;
+        // A failed unification or a later backtrack drops this frame again.
+        return start_axiom_branch(b);
+      }
+      const Choicepoint& cp = choicepoints_[c];
+      while (trail_.size() > cp.trail) {
+        cells_[trail_.back().cell] = trail_.back().old;
+        trail_.pop_back();
+      }
+      cells_.resize(cp.cells);
+    }
+  }
+  choicepoints_.pop_back();
+  return kBacktrack;
+}
+
+// Starts branch cursor-1 of the axiom of choicepoint b: body, then a soft cut that
+// forbids the later branches once this one has a satisfier.
+uint32_t Engine::start_axiom_branch(uint32_t b) {
+  const Choicepoint& cp = choicepoints_[b];
+  const lang::Axiom& ax = domain_.axioms[cp.axiom];
+  uint32_t soft = push_goal(GoalKind::SOFTCUT, nullptr, 0, b, cp.cont);
+  return push_goal(GoalKind::EXPR, &ax.branches[cp.cursor - 1].expr, cp.axiom_frame, 0, soft);
+}
+
+uint32_t Engine::backtrack() {
+  while (!choicepoints_.empty()) {
+    uint32_t c = static_cast<uint32_t>(choicepoints_.size() - 1);
+    Choicepoint& cp = choicepoints_[c];
+    while (trail_.size() > cp.trail) {
+      cells_[trail_.back().cell] = trail_.back().old;
+      trail_.pop_back();
+    }
+    cells_.resize(cp.cells);
+    arena_.resize(cp.arena);
+    switch (cp.kind) {
+      case CpKind::BARRIER:
+        choicepoints_.pop_back();
+        barriers_.pop_back();
+        return kFail;
+      case CpKind::NOT_ALT: {
+        uint32_t cont = cp.cont;
+        choicepoints_.pop_back();
+        return cont;
+      }
+      case CpKind::STATE_ATOM: {
+        uint32_t r = try_state_atoms(c);
+        if (r != kBacktrack) return r;
+        continue;
+      }
+      case CpKind::AXIOM: {
+        uint32_t r = try_axioms(c);
+        if (r != kBacktrack) return r;
+        continue;
+      }
+      case CpKind::AXIOM_BRANCH: {
+        const lang::Axiom& ax = domain_.axioms[cp.axiom];
+        if (cp.disabled || cp.cursor >= ax.branches.size()) {
+          choicepoints_.pop_back();
+          continue;
+        }
+        cp.cursor++;
+        return start_axiom_branch(c);
+      }
+      case CpKind::OR: {
+        const Expr& e = *cp.expr;
+        if (cp.cursor >= e.children.size()) {
+          choicepoints_.pop_back();
+          continue;
+        }
+        uint32_t j = cp.cursor++;
+        return push_goal(GoalKind::EXPR, &e.children[j], cp.frame, 0, cp.cont);
+      }
+    }
+  }
+  return kFail;
+}
+
+}  // namespace chop::logic

@@ -1,0 +1,141 @@
+// The satisfier engine: enumerates, depth-first and left to right, the bindings that
+// make a logical expression true in the current state, with axioms, negation,
+// disjunction, implication, forall, assign and calls.
+//
+// It is a small abstract machine with explicit stacks (a binding trail, choicepoints,
+// and goal continuations in an arena), so neither deep axiom recursion nor a long
+// plan grows the C++ stack. One engine serves a whole search: each solve() pushes a
+// barrier above the work of the solves beneath it, and everything is undone in LIFO
+// order as the search backtracks.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lang/model.h"
+#include "logic/functions.h"
+#include "state/state.h"
+
+namespace chop::logic {
+
+using lang::Expr;
+using lang::TermId;
+
+inline constexpr TermId kUnbound = UINT32_MAX;
+// Frame of terms coming from the task network: variables in them are wildcards, so
+// bindings only flow downward (a method never binds its caller's variables).
+inline constexpr uint32_t kFreeFrame = UINT32_MAX;
+
+struct EngineStats {
+  uint64_t atom_checks = 0;   // state atoms and axiom heads tried against a goal
+  uint64_t solutions = 0;
+};
+
+class Engine {
+public:
+  Engine(const lang::Domain& domain, lang::TermStore& terms, const FunctionTable& functions, state::State& state);
+
+  struct Mark {
+    std::size_t trail, cells, arena, choicepoints;
+  };
+  Mark mark() const { return {trail_.size(), cells_.size(), arena_.size(), choicepoints_.size()}; }
+  void restore(const Mark& m);
+
+  // A fresh frame of `n` unbound variables; returns its base.
+  uint32_t alloc_frame(uint32_t n);
+
+  bool unify(TermId a, uint32_t fa, TermId b, uint32_t fb);
+  // Binds variable `index` of `frame` to a ground (or task-network) term, overwriting.
+  void bind(uint32_t frame, uint32_t index, TermId value);
+
+  // Starts enumerating satisfiers of `e` in `frame`; true if there is a first one.
+  // With first_only, later calls to next() find nothing more.
+  bool solve(const Expr& e, uint32_t frame, bool first_only = false);
+  // The next satisfier of the innermost open solve(); false when there is none (the
+  // solve is then closed and the engine is back where solve() started).
+  bool next();
+
+  // The value of a term under the current bindings, calls evaluated. Unbound
+  // variables become VAR terms of their own index (printed as VAR<n>).
+  TermId resolve(TermId t, uint32_t frame);
+  TermId resolve_value(uint32_t frame, uint32_t index) { return resolve(terms_.var(index), frame); }
+  double eval_number(TermId t, uint32_t frame, const char* what);
+
+  const EngineStats& stats() const { return stats_; }
+  lang::TermStore& terms() { return terms_; }
+  const FunctionTable& functions() const { return functions_; }
+
+private:
+  struct Binding {
+    TermId term = kUnbound;
+    uint32_t frame = 0;
+  };
+  struct TrailEntry {
+    uint32_t cell;
+    Binding old;
+  };
+  enum class GoalKind : uint8_t { EXPR, NOT, SOFTCUT, CUT_FAIL, CUT_TO };
+  struct Goal {
+    GoalKind kind;
+    const Expr* expr;
+    uint32_t frame;
+    uint32_t aux;   // SOFTCUT/CUT_FAIL/CUT_TO: choicepoint index
+    uint32_t next;  // continuation; kDone ends it
+  };
+  enum class CpKind : uint8_t { BARRIER, STATE_ATOM, AXIOM, AXIOM_BRANCH, OR, NOT_ALT };
+  struct Choicepoint {
+    CpKind kind;
+    bool disabled = false;
+    bool by_arg = false;
+    std::size_t trail, cells, arena;
+    uint32_t cont;           // goal to continue with after this alternative
+    const Expr* expr;        // the goal (atom, or, imply)
+    TermId pattern;          // STATE_ATOM/AXIOM: the atom being proved
+    uint32_t frame;          // frame of expr / pattern
+    uint32_t cursor;         // STATE_ATOM: next slot; AXIOM: next axiom; OR: next member; AXIOM_BRANCH: next branch
+    uint32_t axiom;          // AXIOM_BRANCH
+    uint32_t axiom_frame;    // AXIOM_BRANCH
+  };
+  static constexpr uint32_t kDone = UINT32_MAX;
+  static constexpr uint32_t kFail = UINT32_MAX - 1;
+
+  struct Deref {
+    TermId term;
+    uint32_t frame;
+  };
+  Deref deref(TermId t, uint32_t f) const;
+  bool unbound_var(const Deref& d) const;
+  uint32_t cell_of(const Deref& d) const;
+  void set_cell(uint32_t cell, Binding b);
+
+  uint32_t push_goal(GoalKind k, const Expr* e, uint32_t frame, uint32_t aux, uint32_t next);
+  uint32_t push_cp(CpKind k, uint32_t cont);
+  uint32_t run(uint32_t goal);  // returns kDone on a solution, kFail when the barrier is reached
+  uint32_t step(const Goal& g);
+  uint32_t backtrack();
+  uint32_t prove_atom(TermId pattern, uint32_t frame, uint32_t cont);
+  uint32_t try_state_atoms(uint32_t cp_index);
+  uint32_t try_axioms(uint32_t cp_index);
+  uint32_t start_axiom_branch(uint32_t cp_index);
+  TermId atom_of_var(const Expr& e, uint32_t frame);
+
+  const lang::Domain& domain_;
+  lang::TermStore& terms_;
+  const FunctionTable& functions_;
+  state::State& state_;
+  std::vector<Binding> cells_;
+  std::vector<TrailEntry> trail_;
+  std::vector<Goal> arena_;
+  std::vector<Choicepoint> choicepoints_;
+  struct UnifyPair {
+    TermId a;
+    uint32_t fa;
+    TermId b;
+    uint32_t fb;
+  };
+  std::vector<UnifyPair> unify_todo_;
+  std::vector<uint32_t> barriers_;  // choicepoint index of each open solve()
+  EngineStats stats_;
+};
+
+}  // namespace chop::logic

@@ -1,0 +1,73 @@
+// The SHOP2 decomposition search, in JSHOP2's choice order, on an explicit stack.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lang/model.h"
+#include "logic/engine.h"
+#include "logic/functions.h"
+#include "search/plan.h"
+#include "search/task_network.h"
+#include "state/state.h"
+
+namespace chop::search {
+
+struct SearchLimits {
+  uint64_t max_plans = 1;            // 0: all plans
+  double time_limit_seconds = 0.0;   // 0: none
+  uint64_t node_limit = 0;           // 0: none
+  uint64_t max_depth = 1'000'000;    // nested search decisions; 0: none
+};
+
+enum class SearchStatus {
+  COMPLETE,     // every alternative explored, or the plans asked for were found
+  TIME_LIMIT,
+  NODE_LIMIT,
+  DEPTH_LIMIT,  // some branch was cut at the depth limit and fewer plans than asked were found
+};
+
+struct SearchStats {
+  uint64_t nodes = 0;        // search decisions taken (task chosen and method or operator tried)
+  uint64_t backtracks = 0;
+  uint64_t satisfier_checks = 0;
+  uint64_t max_depth = 0;
+  double seconds = 0.0;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::COMPLETE;
+  std::vector<Plan> plans;
+  SearchStats stats;
+};
+
+// Raised for errors met while planning: a call that cannot be evaluated, an effect
+// that is not an atom, a cost that is not a number.
+class PlanningError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class Planner {
+public:
+  Planner(const lang::Model& model, const logic::FunctionTable& functions);
+
+  // Solves every (state, task list) pair of the problem in turn; plans are listed in
+  // that order. `max_plans` counts over each pair, like JSHOP2.
+  SearchResult plan(const lang::Problem& problem, const SearchLimits& limits);
+  // Solves one pair from an explicit state and task list (used by priorities and the executive).
+  SearchResult plan_part(const std::vector<lang::TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part = 0);
+
+  // Called for each plan as it is found; returning false stops the search.
+  std::function<bool(const Plan&)> on_plan;
+
+private:
+  const lang::Model& model_;
+  const logic::FunctionTable& functions_;
+};
+
+}  // namespace chop::search

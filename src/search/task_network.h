@@ -1,0 +1,91 @@
+// The task network of the SHOP2 search, shaped like JSHOP2's: a tree whose leaves are
+// task atoms. Decomposing a compound task turns its leaf into a list of subtasks;
+// finishing a primitive task marks its leaf done. Every change is logged so the
+// search can undo it when it backtracks.
+//
+// Two bookkeeping devices keep each step cheap however deep the decomposition grows:
+// every list counts its unfinished children (and an ordered list knows its first
+// one), and a list left with a single unfinished child is replaced by that child in
+// its parent, so tail-recursive methods do not build ever-longer chains.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "lang/model.h"
+
+namespace chop::search {
+
+using lang::SymbolId;
+using lang::TermId;
+
+inline constexpr uint32_t kNone = UINT32_MAX;
+
+struct TaskNode {
+  // Fixed at creation.
+  TermId task = 0;              // leaf: the task term (name args...)
+  SymbolId name = 0;
+  uint32_t tree_parent = kNone; // the compound task whose decomposition created this node
+  bool is_task = false;         // created as a task atom (not a list of the task list)
+  bool primitive = false;
+  bool immediate = false;
+  // Changed by the search (each change logged).
+  uint32_t ordered = 1;
+  uint32_t expanded = 0;        // a task atom that has been decomposed (or, primitive, finished)
+  uint32_t done = 0;
+  uint32_t parent = kNone;
+  uint32_t slot = kNone;        // index of this node's entry in the slot pool of its parent
+  uint32_t child_begin = 0, child_count = 0;  // range in the child slot pool
+  uint32_t live = 0;            // children not done
+  uint32_t first_live = 0;      // ordered lists: index of the first child not done
+  uint32_t method = kNone;      // compound task: method and branch that decomposed it
+  uint32_t branch = kNone;
+  uint32_t step = kNone;        // primitive task: its index in the plan
+};
+
+class TaskNetwork {
+public:
+  struct Mark {
+    std::size_t log, nodes, slots;
+  };
+
+  // Builds the network of a problem's task list (root is node 0).
+  void reset(const lang::TaskTree& tasks, const lang::TermStore& terms);
+
+  Mark mark() const { return {log_.size(), nodes_.size(), slots_.size()}; }
+  void undo_to(const Mark& m);
+
+  uint32_t root() const { return 0; }
+  const TaskNode& node(uint32_t i) const { return nodes_[i]; }
+  std::size_t size() const { return nodes_.size(); }
+  uint32_t child(uint32_t node, uint32_t k) const { return slots_[nodes_[node].child_begin + k]; }
+
+  // The tasks that may be done next inside `scope`, in textual order; the first
+  // immediate one, if any, alone.
+  void first_tasks(uint32_t scope, std::vector<uint32_t>& out) const;
+
+  // Decomposes leaf `node` into the instantiated task list `tasks` (a list tree
+  // whose atoms hold instantiated task terms).
+  void expand(uint32_t node, const lang::TaskTree& tasks, const std::vector<TermId>& instantiated, uint32_t method, uint32_t branch);
+  // Marks primitive leaf `node` as finished.
+  void finish(uint32_t node);
+  void set_step(uint32_t node, uint32_t step) { set(nodes_[node].step, step); }
+
+private:
+  uint32_t build(const lang::TaskTree& t, const std::vector<TermId>* inst, std::size_t& next_inst, uint32_t tree_parent, const lang::TermStore& terms);
+  void link_children(uint32_t list, const std::vector<uint32_t>& children);
+  void mark_done(uint32_t node);
+  void set(uint32_t& field, uint32_t value) {
+    log_.push_back({&field, field});
+    field = value;
+  }
+
+  std::deque<TaskNode> nodes_;  // deque: fields keep their address while nodes are added
+  std::deque<uint32_t> slots_;
+  std::vector<std::pair<uint32_t*, uint32_t>> log_;
+  mutable std::vector<uint32_t> walk_;
+  const lang::TermStore* terms_ = nullptr;
+};
+
+}  // namespace chop::search

@@ -1,0 +1,86 @@
+// The s-expression reader: text in, a flat tree of positioned nodes out.
+//
+// The tree is stored in pre-order in one vector so that a 50 MB problem file costs
+// a few bytes per token. A list node records where its subtree ends; its children
+// follow it directly.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "diag/diagnostic.h"
+
+namespace chop::sexpr {
+
+enum class NodeKind : uint8_t { LIST, DOTTED_LIST, SYMBOL, NUMBER };
+
+struct Node {
+  uint32_t offset;  // byte offset of the token or '(' in the source
+  uint32_t extent;  // lists: index one past the subtree; atoms: token length
+  NodeKind kind;
+};
+
+class Tree;
+
+// A cheap handle on one node of a tree.
+class NodeRef {
+public:
+  NodeRef(const Tree* tree, uint32_t index) : tree_(tree), index_(index) {}
+
+  NodeKind kind() const;
+  bool is_list() const { return kind() == NodeKind::LIST || kind() == NodeKind::DOTTED_LIST; }
+  bool is_dotted() const { return kind() == NodeKind::DOTTED_LIST; }
+  bool is_symbol() const { return kind() == NodeKind::SYMBOL; }
+  bool is_number() const { return kind() == NodeKind::NUMBER; }
+  // `nil` and `()` both stand for the empty list.
+  bool is_nil() const;
+  bool is_symbol(std::string_view lower) const;  // symbol with this folded spelling
+
+  std::string_view text() const;   // the token as written
+  std::string folded() const;      // the token lower-cased
+  double number() const;
+  diag::SourcePos pos() const;
+
+  // Children of a list; for a dotted list the last child is the tail.
+  std::size_t size() const;
+  NodeRef operator[](std::size_t i) const;
+  std::vector<NodeRef> children() const;
+  uint32_t index() const { return index_; }
+  const Tree* tree() const { return tree_; }
+
+  // A short description for messages: "symbol 'foo'", "number 3", "a list", "')'".
+  std::string describe() const;
+
+private:
+  uint32_t next_sibling() const;
+  const Tree* tree_;
+  uint32_t index_;
+};
+
+class Tree {
+public:
+  const diag::SourceRef& file() const { return file_; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+  // The top-level forms of the file.
+  std::vector<NodeRef> forms() const;
+
+private:
+  friend class Reader;
+  friend class NodeRef;
+  diag::SourceRef file_;
+  std::vector<Node> nodes_;  // nodes_[0] is a virtual list holding the whole file
+};
+
+// Deepest list nesting accepted; deeper input is rejected with a message rather than
+// risking the stack of anything that walks the tree.
+inline constexpr uint32_t kMaxNesting = 1000;
+
+Tree read(diag::SourceRef file);
+Tree read_string(std::string name, std::string text);
+Tree read_file(const std::string& path);  // throws InputError when the file cannot be read
+
+std::string fold_case(std::string_view s);
+
+}  // namespace chop::sexpr

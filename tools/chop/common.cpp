@@ -1,0 +1,47 @@
+#include <dlfcn.h>
+
+#include <cstdio>
+
+#include "commands.h"
+#include "lang/loader.h"
+#include "logic/values.h"
+
+namespace chop::tool {
+
+std::vector<Command> all_commands() { return {check_command(), plan_command()}; }
+
+void print_diagnostics(const diag::DiagnosticSink& sink) {
+  for (const auto& d : sink.items()) std::fputs(diag::render(d).c_str(), stderr);
+}
+
+bool load_model(lang::Model& model, const std::string& domain, const std::vector<std::string>& problems, diag::DiagnosticSink& sink) {
+  try {
+    lang::load_domain_file(model, domain, sink);
+    for (const auto& p : problems) lang::load_problem_file(model, p, sink);
+  } catch (const diag::InputError& e) {
+    sink.add(e.diagnostic());
+    print_diagnostics(sink);
+    return false;
+  }
+  return true;
+}
+
+bool load_plugins(const std::vector<std::string>& paths, logic::FunctionTable& table) {
+  logic::TableRegistry registry(table);
+  for (const auto& path : paths) {
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      std::fprintf(stderr, "chop: error: cannot load plugin '%s': %s\n", path.c_str(), dlerror());
+      return false;
+    }
+    auto fn = reinterpret_cast<chop_register_fn>(dlsym(handle, "chop_register"));
+    if (!fn) {
+      std::fprintf(stderr, "chop: error: plugin '%s' has no 'chop_register' function\n", path.c_str());
+      return false;
+    }
+    fn(registry);
+  }
+  return true;
+}
+
+}  // namespace chop::tool

@@ -1,0 +1,115 @@
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "io/text_writer.h"
+#include "search/planner.h"
+
+namespace chop::tool {
+
+namespace {
+
+struct PlanArgs {
+  std::string domain, problem;
+  std::string plans = "1";
+  bool stats = false;
+  double time_limit = 0;
+  uint64_t node_limit = 0;
+  uint64_t max_depth = 1'000'000;
+  std::vector<std::string> plugins;
+  std::string output;
+  CLI::App* app = nullptr;
+};
+
+double peak_memory_mib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+
+}  // namespace
+
+Command plan_command() {
+  auto a = std::make_shared<PlanArgs>();
+  Command c;
+  c.add = [a](CLI::App& app) {
+    a->app = app.add_subcommand("plan", "Find plans for a problem, printed as JSHOP2 prints them");
+    a->app->add_option("domain", a->domain, "JSHOP2 domain file")->required();
+    a->app->add_option("problem", a->problem, "JSHOP2 problem file")->required();
+    a->app->add_option("--plans", a->plans, "How many plans: a number, or 'all'")->default_str("1");
+    a->app->add_flag("--stats", a->stats, "Print search statistics to stderr: nodes, backtracks, time, peak memory");
+    a->app->add_option("--time-limit", a->time_limit, "Stop after this many seconds (exit code 10)")->check(CLI::NonNegativeNumber);
+    a->app->add_option("--node-limit", a->node_limit, "Stop after this many search nodes (exit code 11)");
+    a->app->add_option("--max-depth", a->max_depth, "Cut search branches deeper than this (exit code 12 if that loses every plan); 0 for none")
+        ->default_str("1000000");
+    a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
+    a->app->add_option("-o,--output", a->output, "Write the plans to this file instead of standard output");
+  };
+  c.selected = [a] { return a->app->parsed(); };
+  c.run = [a]() -> int {
+    search::SearchLimits limits;
+    if (a->plans == "all") {
+      limits.max_plans = 0;
+    } else {
+      try {
+        std::size_t used = 0;
+        long long n = std::stoll(a->plans, &used);
+        if (used != a->plans.size() || n < 1) throw std::invalid_argument("bad");
+        limits.max_plans = static_cast<uint64_t>(n);
+      } catch (const std::exception&) {
+        std::fprintf(stderr, "chop: error: --plans takes a positive number or 'all', found '%s'\n", a->plans.c_str());
+        return USAGE_ERROR;
+      }
+    }
+    limits.time_limit_seconds = a->time_limit;
+    limits.node_limit = a->node_limit;
+    limits.max_depth = a->max_depth;
+    lang::Model model;
+    diag::DiagnosticSink sink;
+    if (!load_model(model, a->domain, {a->problem}, sink)) return INPUT_ERROR;
+    print_diagnostics(sink);
+    logic::FunctionTable functions;
+    if (!load_plugins(a->plugins, functions)) return USAGE_ERROR;
+    search::Planner planner(model, functions);
+    search::SearchResult result;
+    try {
+      result = planner.plan(model.problems.front(), limits);
+    } catch (const search::PlanningError& e) {
+      std::fprintf(stderr, "chop: error while planning: %s\n", e.what());
+      return PLANNING_ERROR;
+    }
+    std::string text = io::jshop2_text(*model.terms, result.plans);
+    if (a->output.empty()) {
+      std::fwrite(text.data(), 1, text.size(), stdout);
+    } else {
+      std::ofstream out(a->output, std::ios::binary);
+      out << text;
+      if (!out) {
+        std::fprintf(stderr, "chop: error: cannot write '%s'\n", a->output.c_str());
+        return INPUT_ERROR;
+      }
+    }
+    if (a->stats) {
+      const auto& s = result.stats;
+      std::fprintf(stderr, "nodes: %llu\nbacktracks: %llu\nsatisfier checks: %llu\nmax depth: %llu\ntime: %.6f s\npeak memory: %.1f MiB\n",
+                   static_cast<unsigned long long>(s.nodes), static_cast<unsigned long long>(s.backtracks),
+                   static_cast<unsigned long long>(s.satisfier_checks), static_cast<unsigned long long>(s.max_depth), s.seconds, peak_memory_mib());
+    }
+    switch (result.status) {
+      case search::SearchStatus::TIME_LIMIT: std::fputs("chop: time limit reached\n", stderr); return TIME_LIMIT;
+      case search::SearchStatus::NODE_LIMIT: std::fputs("chop: node limit reached\n", stderr); return NODE_LIMIT;
+      case search::SearchStatus::DEPTH_LIMIT:
+        std::fprintf(stderr, "chop: search depth limit %llu reached (raise --max-depth)\n", static_cast<unsigned long long>(limits.max_depth));
+        return DEPTH_LIMIT;
+      case search::SearchStatus::COMPLETE: break;
+    }
+    return result.plans.empty() ? NO_PLAN : SUCCESS;
+  };
+  return c;
+}
+
+}  // namespace chop::tool
