@@ -60,7 +60,7 @@ TermId TermStore::var(uint32_t index) {
 }
 
 TermId TermStore::call(SymbolId function, TermId args) {
-  return intern({TermKind::CALL, nodes_[args].ground, function, args, 0.0});
+  return intern({TermKind::CALL, false, function, args, 0.0});  // never "ground": it must be evaluated
 }
 
 TermId TermStore::list(const std::vector<TermId>& items, TermId tail) {

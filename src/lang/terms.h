@@ -37,7 +37,7 @@ enum class TermKind : uint8_t {
 
 struct TermNode {
   TermKind kind;
-  bool ground;  // no VAR anywhere inside (CALL counts as ground when its arguments are)
+  bool ground;  // neither a VAR nor a CALL anywhere inside: the term is its own value
   uint32_t a;
   uint32_t b;
   double num;

@@ -66,8 +66,8 @@ bool Engine::unify(TermId a, uint32_t fa, TermId b, uint32_t fb) {
   while (true) {
     Deref x = deref(p.a, p.fa), y = deref(p.b, p.fb);
     bool matched = true;
-    const lang::TermNode& nx = terms_.node(x.term);
-    const lang::TermNode& ny = terms_.node(y.term);
+    const lang::TermNode nx = terms_.node(x.term);  // copies: resolving a call may grow the store
+    const lang::TermNode ny = terms_.node(y.term);
     if (x.term == y.term && (nx.ground || x.frame == y.frame)) {
       // identical
     } else if (nx.kind == TermKind::VAR) {
@@ -97,7 +97,7 @@ bool Engine::unify(TermId a, uint32_t fa, TermId b, uint32_t fb) {
 
 TermId Engine::resolve(TermId t, uint32_t frame) {
   Deref d = deref(t, frame);
-  const lang::TermNode& n = terms_.node(d.term);
+  const lang::TermNode n = terms_.node(d.term);  // a copy: resolving may grow the store
   if (n.ground) return d.term;
   switch (n.kind) {
     case TermKind::VAR: return d.term;
@@ -106,9 +106,8 @@ TermId Engine::resolve(TermId t, uint32_t frame) {
       std::vector<TermId> values;
       TermId tail;
       values = terms_.elements(args, &tail);
-      for (TermId v : values)
-        if (!terms_.ground(v))
-          throw EvalError("call to '" + terms_.symbols().name(n.a) + "' with an unbound argument");
+      // Unbound arguments are passed on: '=' compares them as they are, like JSHOP2;
+      // arithmetic rejects them.
       TermId result = call_function(terms_, functions_, terms_.symbols().name(n.a), values);
       return result;
     }
@@ -118,7 +117,7 @@ TermId Engine::resolve(TermId t, uint32_t frame) {
       uint32_t f = d.frame;
       while (true) {
         Deref c = deref(cur, f);
-        const lang::TermNode& cn = terms_.node(c.term);
+        const lang::TermNode cn = terms_.node(c.term);
         if (cn.kind != TermKind::CONS || cn.ground) {
           TermId tail = resolve(c.term, c.frame);
           return terms_.list(heads, tail);

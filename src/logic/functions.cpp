@@ -40,6 +40,7 @@ std::string show(const TermStore& ts, TermId t) {
     case lang::TermKind::SYMBOL: return "symbol '" + ts.symbols().name(ts.symbol_of(t)) + "'";
     case lang::TermKind::NIL: return "the empty list";
     case lang::TermKind::CONS: return "a list";
+    case lang::TermKind::VAR: return "an unbound variable";
     default: return "a non-number";
   }
 }
@@ -49,7 +50,6 @@ double num(const TermStore& ts, TermId t, const std::string& fn) {
   return ts.number_of(t);
 }
 
-TermId truth(TermStore& ts, bool b) { return b ? ts.number(1.0) : TermStore::kNil; }
 
 }  // namespace
 
