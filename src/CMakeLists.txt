@@ -1,21 +1,11 @@
-# The chop library, one folder per stage; each stage uses only the ones listed before it.
-add_library(chop STATIC
-  diag/diagnostic.cpp
-  sexpr/reader.cpp
-  lang/terms.cpp
-  lang/builder.cpp
-  lang/loader.cpp
-  lang/printer.cpp
-  lang/checks.cpp
-  state/state.cpp
-  logic/functions.cpp
-  logic/values.cpp
-  logic/engine.cpp
-  search/task_network.cpp
-  search/planner.cpp
-  io/text_writer.cpp
-)
+# The chop library, one folder per stage; each stage uses only the ones listed before it:
+# diag -> sexpr -> lang -> state -> logic -> search -> priority -> exec -> io.
+# Each stage lists its own sources in <stage>/sources.cmake.
+add_library(chop STATIC)
 add_library(chop::chop ALIAS chop)
+foreach(stage diag sexpr lang state logic search priority exec io)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${stage}/sources.cmake)
+endforeach()
 target_include_directories(chop
   PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

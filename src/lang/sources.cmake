@@ -1,0 +1,8 @@
+# Sources of the lang stage.
+target_sources(chop PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/terms.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/builder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/loader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/printer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/checks.cpp
+)
