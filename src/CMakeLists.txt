@@ -1,9 +1,9 @@
 # The chop library, one folder per stage; each stage uses only the ones listed before it:
-# diag -> sexpr -> lang -> state -> logic -> search -> priority -> exec -> io.
+# diag -> sexpr -> lang -> state -> logic -> search -> priority -> exec -> io -> api (include/chop).
 # Each stage lists its own sources in <stage>/sources.cmake.
 add_library(chop STATIC)
 add_library(chop::chop ALIAS chop)
-foreach(stage diag sexpr lang state logic search priority exec io)
+foreach(stage diag sexpr lang state logic search priority exec io api)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${stage}/sources.cmake)
 endforeach()
 target_include_directories(chop

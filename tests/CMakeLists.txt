@@ -28,3 +28,10 @@ foreach(area sexpr lang search priority io exec tool)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# find_package(chop) from an installed copy (not with sanitizers: the consumer is a plain build).
+if(NOT CHOP_SANITIZE)
+  add_test(NAME consumer.find_package
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            -DWORK=${PROJECT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+endif()

@@ -1,0 +1,103 @@
+// chop's public library API: load JSHOP2 domains and problems, plan, read the plans
+// and their decomposition trees. The library never prints and never exits; bad input
+// is reported by throwing chop::Error.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "chop/plugin.h"
+
+namespace chop {
+
+struct Diagnostic {
+  std::string severity;  // "error", "warning" or "note"
+  std::string file;
+  uint32_t line = 0, column = 0;
+  std::string message;
+  std::vector<std::string> context;  // innermost first, e.g. "in method 2 of task 'send_water'"
+  std::string rendered;              // compiler-style text with the source line and a caret
+};
+
+// Thrown for malformed or inconsistent input, and for errors met while planning.
+class Error : public std::runtime_error {
+public:
+  explicit Error(Diagnostic d) : std::runtime_error(d.rendered), diagnostic_(std::move(d)) {}
+  const Diagnostic& diagnostic() const { return diagnostic_; }
+
+private:
+  Diagnostic diagnostic_;
+};
+
+struct PlanOptions {
+  uint64_t max_plans = 1;          // 0: all plans
+  double time_limit_seconds = 0;   // 0: none
+  uint64_t node_limit = 0;         // 0: none
+  uint64_t max_depth = 1'000'000;  // 0: none
+};
+
+enum class Status { COMPLETE, TIME_LIMIT, NODE_LIMIT, DEPTH_LIMIT };
+
+struct TreeNode {
+  std::string task;    // e.g. "(send_water person1)" or "(!move dock kitchen)"
+  bool primitive = false;
+  std::string method;  // compound: the method's task name; empty for primitive tasks
+  std::string branch;  // compound: the branch label, or "branch N" when unnamed
+  int step = -1;       // primitive: index of its action in Plan::actions
+  std::vector<int> children;
+};
+
+struct Plan {
+  std::vector<std::string> actions;  // JSHOP2's printed form, e.g. "(!move dock kitchen)"
+  std::vector<double> costs;
+  double cost = 0;
+  std::vector<TreeNode> tree;        // the decomposition tree
+  std::vector<int> roots;            // the requested tasks, in request order
+  // The chain from action `i` up to its requested task: "(!move a b)", then
+  // "(goto b) by goto/drive", ... ending at the requested task.
+  std::vector<std::string> chain(std::size_t action) const;
+};
+
+struct Stats {
+  uint64_t nodes = 0, backtracks = 0, satisfier_checks = 0, max_depth = 0;
+  double seconds = 0;
+};
+
+struct PlanResult {
+  Status status = Status::COMPLETE;
+  std::vector<Plan> plans;
+  Stats stats;
+};
+
+class Session {
+public:
+  Session();
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  void load_domain_file(const std::string& path);
+  void load_domain_text(const std::string& name, const std::string& text);
+  void load_problem_file(const std::string& path);
+  void load_problem_text(const std::string& name, const std::string& text);
+  std::size_t problem_count() const;
+
+  // Where user functions and comparators are registered before planning.
+  FunctionRegistry& functions();
+
+  PlanResult plan(const PlanOptions& options = {}, std::size_t problem = 0);
+
+  // Warnings collected while loading.
+  std::vector<Diagnostic> warnings() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace chop

@@ -1,0 +1,142 @@
+#include "api/session_impl.h"
+
+#include "lang/loader.h"
+#include "lang/printer.h"
+
+namespace chop {
+
+namespace api {
+
+Diagnostic to_public(const diag::Diagnostic& d) {
+  Diagnostic out;
+  out.severity = d.severity == diag::Severity::ERROR ? "error" : d.severity == diag::Severity::WARNING ? "warning" : "note";
+  if (d.pos.known()) {
+    out.file = d.pos.file->name();
+    auto lc = d.pos.line_col();
+    out.line = lc.line;
+    out.column = lc.column;
+  }
+  out.message = d.message;
+  out.context = d.context;
+  out.rendered = diag::render(d);
+  return out;
+}
+
+void rethrow_input(const diag::InputError& e) { throw Error(to_public(e.diagnostic())); }
+
+Plan to_public(const lang::Model& model, const search::Plan& plan) {
+  const auto& ts = *model.terms;
+  Plan out;
+  out.cost = plan.cost;
+  for (const auto& s : plan.steps) {
+    out.actions.push_back(lang::term_text(ts, s.action));
+    out.costs.push_back(s.cost);
+  }
+  for (const auto& n : plan.tree.nodes) {
+    TreeNode t;
+    t.task = lang::term_text(ts, n.task);
+    t.primitive = n.primitive;
+    if (!n.primitive && n.method != UINT32_MAX) {
+      const lang::Method& m = model.domain.methods[n.method];
+      t.method = model.name(m.name);
+      lang::SymbolId label = m.branches[n.branch].label;
+      t.branch = label == lang::kNoLabel ? "branch " + std::to_string(n.branch + 1) : model.name(label);
+    }
+    t.step = n.step == UINT32_MAX ? -1 : static_cast<int>(n.step);
+    for (uint32_t c : n.children) t.children.push_back(static_cast<int>(c));
+    out.tree.push_back(std::move(t));
+  }
+  for (uint32_t r : plan.tree.roots) out.roots.push_back(static_cast<int>(r));
+  return out;
+}
+
+}  // namespace api
+
+std::vector<std::string> Plan::chain(std::size_t action) const {
+  std::vector<int> parent(tree.size(), -1);
+  for (std::size_t i = 0; i < tree.size(); ++i)
+    for (int c : tree[i].children) parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    if (tree[i].step != static_cast<int>(action)) continue;
+    for (int n = static_cast<int>(i); n >= 0; n = parent[static_cast<std::size_t>(n)]) {
+      const TreeNode& t = tree[static_cast<std::size_t>(n)];
+      out.push_back(t.primitive ? t.task : t.task + " by " + t.method + "/" + t.branch);
+    }
+    break;
+  }
+  return out;
+}
+
+Session::Session() : impl_(std::make_unique<Impl>()) {}
+Session::~Session() = default;
+
+void Session::load_domain_file(const std::string& path) {
+  try {
+    lang::load_domain_file(impl_->model, path, impl_->sink);
+  } catch (const diag::InputError& e) {
+    api::rethrow_input(e);
+  }
+}
+void Session::load_domain_text(const std::string& name, const std::string& text) {
+  try {
+    lang::load_domain_text(impl_->model, name, text, impl_->sink);
+  } catch (const diag::InputError& e) {
+    api::rethrow_input(e);
+  }
+}
+void Session::load_problem_file(const std::string& path) {
+  try {
+    lang::load_problem_file(impl_->model, path, impl_->sink);
+  } catch (const diag::InputError& e) {
+    api::rethrow_input(e);
+  }
+}
+void Session::load_problem_text(const std::string& name, const std::string& text) {
+  try {
+    lang::load_problem_text(impl_->model, name, text, impl_->sink);
+  } catch (const diag::InputError& e) {
+    api::rethrow_input(e);
+  }
+}
+std::size_t Session::problem_count() const { return impl_->model.problems.size(); }
+FunctionRegistry& Session::functions() { return impl_->registry; }
+
+std::vector<Diagnostic> Session::warnings() const {
+  std::vector<Diagnostic> out;
+  for (const auto& d : impl_->sink.items()) out.push_back(api::to_public(d));
+  return out;
+}
+
+PlanResult Session::plan(const PlanOptions& options, std::size_t problem) {
+  if (problem >= impl_->model.problems.size()) {
+    Diagnostic d;
+    d.severity = "error";
+    d.message = "no problem loaded with index " + std::to_string(problem);
+    d.rendered = "error: " + d.message + "\n";
+    throw Error(d);
+  }
+  search::SearchLimits limits;
+  limits.max_plans = options.max_plans;
+  limits.time_limit_seconds = options.time_limit_seconds;
+  limits.node_limit = options.node_limit;
+  limits.max_depth = options.max_depth;
+  search::Planner planner(impl_->model, impl_->functions);
+  search::SearchResult r;
+  try {
+    r = planner.plan(impl_->model.problems[problem], limits);
+  } catch (const search::PlanningError& e) {
+    Diagnostic d;
+    d.severity = "error";
+    d.message = e.what();
+    d.rendered = "error while planning: " + d.message + "\n";
+    throw Error(d);
+  }
+  PlanResult out;
+  out.status = static_cast<Status>(static_cast<int>(r.status));
+  for (const auto& p : r.plans) out.plans.push_back(api::to_public(impl_->model, p));
+  out.stats = {r.stats.nodes, r.stats.backtracks, r.stats.satisfier_checks, r.stats.max_depth, r.stats.seconds};
+  return out;
+}
+
+}  // namespace chop
