@@ -1,14 +1,384 @@
 #include "lang/checks.h"
 
+#include <algorithm>
+#include <map>
 #include <set>
+#include <vector>
 
 namespace chop::lang {
 
-void check_model(const Model& model, diag::DiagnosticSink& sink, const CheckOptions& options) {
-  (void)model;
-  (void)sink;
-  (void)options;
+namespace {
+
+using diag::Diagnostic;
+using diag::Severity;
+using diag::SourcePos;
+
+// A task as used: its name and number of arguments.
+struct TaskKey {
+  SymbolId name;
+  uint32_t arity;
+  bool operator<(const TaskKey& o) const { return name != o.name ? name < o.name : arity < o.arity; }
+};
+
+void collect_vars(const TermStore& ts, TermId t, std::vector<uint32_t>& out) {
+  const TermNode& n = ts.node(t);
+  if (n.ground) return;
+  switch (n.kind) {
+    case TermKind::VAR: out.push_back(n.a); return;
+    case TermKind::CALL: collect_vars(ts, n.b, out); return;
+    case TermKind::CONS:
+      collect_vars(ts, n.a, out);
+      collect_vars(ts, n.b, out);
+      return;
+    default: return;
+  }
 }
+
+// Every variable occurrence in an expression (for counting uses).
+struct Occurrence {
+  uint32_t var;
+  SourcePos pos;
+  bool in_atom;  // inside a state atom, where a lone variable means "any value"
+};
+
+void expr_occurrences(const TermStore& ts, const Expr& e, std::vector<Occurrence>& out) {
+  std::vector<uint32_t> vs;
+  switch (e.kind) {
+    case ExprKind::ATOM:
+    case ExprKind::CALL:
+    case ExprKind::VAR_ATOM: collect_vars(ts, e.term, vs); break;
+    case ExprKind::ASSIGN:
+      vs.push_back(e.var);
+      collect_vars(ts, e.term, vs);
+      break;
+    case ExprKind::FORALL: vs = e.bound; break;
+    default: break;
+  }
+  for (uint32_t v : vs) out.push_back({v, e.pos, e.kind == ExprKind::ATOM});
+  for (const auto& c : e.children) expr_occurrences(ts, c, out);
+}
+
+// Variables a satisfier of the expression always binds.
+void expr_binds(const TermStore& ts, const Expr& e, std::set<uint32_t>& out) {
+  switch (e.kind) {
+    case ExprKind::ATOM: {
+      std::vector<uint32_t> vs;
+      collect_vars(ts, e.term, vs);
+      out.insert(vs.begin(), vs.end());
+      return;
+    }
+    case ExprKind::ASSIGN: out.insert(e.var); return;
+    case ExprKind::AND:
+      for (const auto& c : e.children) expr_binds(ts, c, out);
+      return;
+    case ExprKind::OR: {  // what every alternative binds
+      std::set<uint32_t> common;
+      for (std::size_t i = 0; i < e.children.size(); ++i) {
+        std::set<uint32_t> b;
+        expr_binds(ts, e.children[i], b);
+        if (i == 0) common = std::move(b);
+        else {
+          std::set<uint32_t> both;
+          for (uint32_t v : common)
+            if (b.count(v)) both.insert(v);
+          common = std::move(both);
+        }
+      }
+      out.insert(common.begin(), common.end());
+      return;
+    }
+    default: return;  // not, imply, forall, call and variable atoms bind nothing
+  }
+}
+
+class Checker {
+public:
+  Checker(const Model& model, diag::DiagnosticSink& sink, const CheckOptions& options)
+      : m_(model), ts_(*model.terms), d_(model.domain), sink_(sink), options_(options) {}
+
+  void run() {
+    for (const auto& op : d_.operators) arities_[op.name].insert(op.arity);
+    for (const auto& me : d_.methods) arities_[me.name].insert(me.arity);
+    compute_viable();
+    compute_reachable();
+    for (std::size_t i = 0; i < d_.operators.size(); ++i) check_operator(i);
+    for (std::size_t i = 0; i < d_.methods.size(); ++i) check_method(i);
+    for (const auto& ax : d_.axioms) check_axiom(ax);
+    for (const auto& p : m_.problems)
+      for (std::size_t i = 0; i < p.parts.size(); ++i) {
+        std::vector<std::string> ctx{p.parts.size() > 1 ? "in part " + std::to_string(i + 1) + " of problem '" + p.name + "'" : "in problem '" + p.name + "'"};
+        check_tasks(p.parts[i].tasks, true, false, ctx);
+      }
+    if (options_.notes && !m_.problems.empty()) report_unreached();
+  }
+
+private:
+  const std::string& name(SymbolId s) const { return m_.name(s); }
+
+  void emit(Severity s, const SourcePos& pos, std::string message, std::vector<std::string> context) {
+    sink_.add(Diagnostic{s, pos, std::move(message), std::move(context)});
+  }
+
+  std::string method_context(std::size_t index) const {
+    const Method& me = d_.methods[index];
+    const auto& same = d_.methods_by_name.at(me.name);
+    std::size_t number = std::find(same.begin(), same.end(), index) - same.begin() + 1;
+    return "in method " + std::to_string(number) + " of task '" + name(me.name) + "'";
+  }
+  std::string branch_context(const Method& me, std::size_t b) const {
+    return me.branches[b].label == kNoLabel ? "in branch " + std::to_string(b + 1) : "in branch '" + name(me.branches[b].label) + "'";
+  }
+
+  static void task_atoms(const TaskTree& t, std::vector<const TaskTree*>& out) {
+    if (t.is_atom) out.push_back(&t);
+    for (const auto& c : t.children) task_atoms(c, out);
+  }
+
+  bool has_heads(const TaskKey& k) const {
+    auto it = arities_.find(k.name);
+    return it != arities_.end() && it->second.count(k.arity);
+  }
+
+  // A task is viable when some operator, or some method branch whose tasks are all
+  // viable, can do it: the least fixpoint, as for the productive symbols of a grammar.
+  void compute_viable() {
+    for (const auto& op : d_.operators) viable_.insert({op.name, op.arity});
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& me : d_.methods) {
+        TaskKey key{me.name, me.arity};
+        if (viable_.count(key)) continue;
+        for (const auto& b : me.branches) {
+          std::vector<const TaskTree*> atoms;
+          task_atoms(b.tasks, atoms);
+          if (std::all_of(atoms.begin(), atoms.end(), [&](const TaskTree* t) { return viable_.count({t->name, t->arity}) > 0; })) {
+            viable_.insert(key);
+            changed = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  void compute_reachable() {
+    std::vector<TaskKey> work;
+    auto reach = [&](const TaskTree* t) {
+      if (reached_.insert({t->name, t->arity}).second) work.push_back({t->name, t->arity});
+    };
+    for (const auto& p : m_.problems)
+      for (const auto& part : p.parts) {
+        std::vector<const TaskTree*> atoms;
+        task_atoms(part.tasks, atoms);
+        for (auto* t : atoms) reach(t);
+      }
+    if (m_.problems.empty()) {  // a domain on its own: every element counts as reached
+      for (const auto& op : d_.operators) reached_.insert({op.name, op.arity});
+      for (const auto& me : d_.methods) reached_.insert({me.name, me.arity});
+      return;
+    }
+    while (!work.empty()) {
+      TaskKey k = work.back();
+      work.pop_back();
+      auto it = d_.methods_by_name.find(k.name);
+      if (it == d_.methods_by_name.end()) continue;
+      for (uint32_t mi : it->second) {
+        const Method& me = d_.methods[mi];
+        if (me.arity != k.arity) continue;
+        for (const auto& b : me.branches) {
+          std::vector<const TaskTree*> atoms;
+          task_atoms(b.tasks, atoms);
+          for (auto* t : atoms) reach(t);
+        }
+      }
+    }
+  }
+
+  // Task uses: unknown names and arity mismatches. `in_problem` uses are always needed;
+  // a method's uses matter as much as the method's task does.
+  void check_tasks(const TaskTree& tree, bool reached, bool alternatives, const std::vector<std::string>& ctx) {
+    std::vector<const TaskTree*> atoms;
+    task_atoms(tree, atoms);
+    for (const TaskTree* t : atoms) {
+      auto it = arities_.find(t->name);
+      const std::string& n = name(t->name);
+      if (it == arities_.end()) {
+        std::string msg = "unknown task '" + n + "': no " + (is_primitive_name(n) ? "operator" : "method") + " has this name";
+        if (!reached) emit(Severity::WARNING, t->pos, msg + " (no problem task reaches this use)", ctx);
+        else if (alternatives) emit(Severity::WARNING, t->pos, msg + ", so this branch always fails", ctx);
+        else emit(Severity::ERROR, t->pos, msg, ctx);
+        continue;
+      }
+      if (!it->second.count(t->arity)) {
+        std::string takes;
+        std::size_t k = 0;
+        for (uint32_t a : it->second) {
+          takes += k == 0 ? "" : k + 1 == it->second.size() ? " or " : ", ";
+          takes += std::to_string(a);
+          ++k;
+        }
+        bool one = it->second.size() == 1 && *it->second.begin() == 1;
+        emit(Severity::ERROR, t->pos, "expected " + takes + (one ? " argument" : " arguments") + " for task '" + n + "', found " + std::to_string(t->arity), ctx);
+      }
+    }
+  }
+
+  void check_effect_vars(const Effect& e, const std::set<uint32_t>& bound, const VarTable& vars, const char* list, const std::vector<std::string>& ctx) {
+    std::set<uint32_t> inner = bound;
+    if (e.kind == Effect::Kind::FORALL) {
+      inner.insert(e.bound.begin(), e.bound.end());
+      std::vector<Occurrence> occ;
+      expr_occurrences(ts_, e.condition, occ);
+      for (const auto& o : occ) inner.insert(o.var);
+      for (const auto& c : e.effects) check_effect_vars(c, inner, vars, list, ctx);
+      return;
+    }
+    std::vector<uint32_t> vs;
+    collect_vars(ts_, e.atom, vs);
+    report_unbound(vs, bound, vars, e.pos, std::string("in the ") + list + " list", ctx);
+  }
+
+  void report_unbound(const std::vector<uint32_t>& vs, const std::set<uint32_t>& bound, const VarTable& vars, const SourcePos& pos, const std::string& where,
+                      const std::vector<std::string>& ctx) {
+    std::set<uint32_t> seen;
+    for (uint32_t v : vs)
+      if (!bound.count(v) && seen.insert(v).second)
+        emit(Severity::ERROR, pos, "variable '?" + vars.names[v] + "' " + where + " is bound by neither the head nor the precondition", ctx);
+  }
+
+  void check_effects(const EffectList& l, const std::set<uint32_t>& bound, const VarTable& vars, const char* list, const std::vector<std::string>& ctx) {
+    if (l.is_var) {
+      std::vector<uint32_t> vs;
+      collect_vars(ts_, l.var, vs);
+      report_unbound(vs, bound, vars, l.pos, std::string("used as the ") + list + " list", ctx);
+      return;
+    }
+    for (const auto& e : l.items) check_effect_vars(e, bound, vars, list, ctx);
+  }
+
+  // Variables used once in a precondition and nowhere else: usually a typo. In an atom
+  // a lone variable is the common way to say "any value" (every shared domain does it),
+  // so those are only notes; in a call, an assign or a sort they are warnings.
+  void check_singletons(const Precondition& pre, const std::set<uint32_t>& elsewhere, const VarTable& vars, const std::vector<std::string>& ctx) {
+    std::vector<Occurrence> occ;
+    if (pre.mode == Precondition::Mode::SORT_BY) occ.push_back({pre.sort_var, pre.pos, false});
+    expr_occurrences(ts_, pre.expr, occ);
+    std::map<uint32_t, std::pair<int, Occurrence>> count;
+    for (const auto& o : occ) {
+      auto& c = count[o.var];
+      if (c.first++ == 0) c.second = o;
+    }
+    for (auto& [v, c] : count) {
+      const std::string& vn = vars.names[v];
+      if (c.first != 1 || elsewhere.count(v) || vn.empty() || vn[0] == '_') continue;
+      if (c.second.in_atom && !options_.notes) continue;
+      emit(c.second.in_atom ? Severity::NOTE : Severity::WARNING, c.second.pos, "variable '?" + vn + "' is used only once; write '?_" + vn + "' if that is intended", ctx);
+    }
+  }
+
+  std::set<uint32_t> term_vars(TermId t) const {
+    std::vector<uint32_t> vs;
+    collect_vars(ts_, t, vs);
+    return {vs.begin(), vs.end()};
+  }
+
+  std::set<uint32_t> precondition_binds(const Precondition& pre) const {
+    std::set<uint32_t> b;
+    expr_binds(ts_, pre.expr, b);
+    return b;
+  }
+
+  void check_operator(std::size_t index) {
+    const Operator& op = d_.operators[index];
+    std::vector<std::string> ctx{"in operator '" + name(op.name) + "'"};
+    std::set<uint32_t> bound = term_vars(op.head);
+    auto pb = precondition_binds(op.pre);
+    bound.insert(pb.begin(), pb.end());
+    check_effects(op.del, bound, op.vars, "delete", ctx);
+    check_effects(op.add, bound, op.vars, "add", ctx);
+    std::vector<uint32_t> cost;
+    collect_vars(ts_, op.cost, cost);
+    report_unbound(cost, bound, op.vars, m_.domain.operators[index].pos, "in the cost", ctx);
+
+    std::set<uint32_t> elsewhere = term_vars(op.head);
+    auto add_effects = [&](const EffectList& l) {
+      if (l.is_var) elsewhere.insert(ts_.node(l.var).a);
+      for (const auto& e : l.items) add_effect_vars(e, elsewhere);
+    };
+    add_effects(op.del);
+    add_effects(op.add);
+    for (uint32_t v : cost) elsewhere.insert(v);
+    check_singletons(op.pre, elsewhere, op.vars, ctx);
+  }
+
+  void add_effect_vars(const Effect& e, std::set<uint32_t>& out) const {
+    if (e.kind == Effect::Kind::FORALL) {
+      out.insert(e.bound.begin(), e.bound.end());
+      std::vector<Occurrence> occ;
+      expr_occurrences(ts_, e.condition, occ);
+      for (const auto& o : occ) out.insert(o.var);
+      for (const auto& c : e.effects) add_effect_vars(c, out);
+      return;
+    }
+    auto vs = term_vars(e.atom);
+    out.insert(vs.begin(), vs.end());
+  }
+
+  void check_method(std::size_t index) {
+    const Method& me = d_.methods[index];
+    TaskKey key{me.name, me.arity};
+    bool reached = reached_.count(key) > 0;
+    std::set<uint32_t> head = term_vars(me.head);
+    for (std::size_t b = 0; b < me.branches.size(); ++b) {
+      const MethodBranch& br = me.branches[b];
+      std::vector<std::string> ctx{branch_context(me, b), method_context(index)};
+      check_tasks(br.tasks, reached, viable_.count(key) > 0, ctx);
+      std::set<uint32_t> elsewhere = head;
+      std::vector<const TaskTree*> atoms;
+      task_atoms(br.tasks, atoms);
+      for (auto* t : atoms) {
+        auto vs = term_vars(t->task);
+        elsewhere.insert(vs.begin(), vs.end());
+      }
+      check_singletons(br.pre, elsewhere, me.vars, ctx);
+    }
+  }
+
+  void check_axiom(const Axiom& ax) {
+    std::set<uint32_t> head = term_vars(ax.head);
+    for (std::size_t b = 0; b < ax.branches.size(); ++b) {
+      std::vector<std::string> ctx{"in axiom '" + name(ax.pred) + "'"};
+      Precondition pre;
+      pre.expr = ax.branches[b].expr;
+      check_singletons(pre, head, ax.vars, ctx);
+    }
+  }
+
+  void report_unreached() {
+    for (const auto& op : d_.operators)
+      if (!reached_.count({op.name, op.arity}))
+        emit(Severity::NOTE, op.pos, "operator '" + name(op.name) + "' is not reached from any problem task", {});
+    for (std::size_t i = 0; i < d_.methods.size(); ++i) {
+      const Method& me = d_.methods[i];
+      if (!reached_.count({me.name, me.arity}))
+        emit(Severity::NOTE, me.pos, "method " + std::to_string(std::find(d_.methods_by_name.at(me.name).begin(), d_.methods_by_name.at(me.name).end(), i) - d_.methods_by_name.at(me.name).begin() + 1) +
+                                         " of task '" + name(me.name) + "' is not reached from any problem task", {});
+    }
+  }
+
+  const Model& m_;
+  const TermStore& ts_;
+  const Domain& d_;
+  diag::DiagnosticSink& sink_;
+  const CheckOptions& options_;
+  std::map<SymbolId, std::set<uint32_t>> arities_;  // task name -> argument counts of its operators and methods
+  std::set<TaskKey> viable_;                        // tasks some decomposition can finish
+  std::set<TaskKey> reached_;                       // tasks the problems' task lists can lead to
+};
+
+}  // namespace
+
+void check_model(const Model& model, diag::DiagnosticSink& sink, const CheckOptions& options) { Checker(model, sink, options).run(); }
 
 namespace {
 void count_tasks(const TaskTree& t, std::size_t& n) {

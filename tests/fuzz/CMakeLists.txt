@@ -1,0 +1,15 @@
+# libFuzzer target for the reader and the model builder (configure with clang and
+# -DCHOP_FUZZ=ON). The stages it covers are compiled again here with coverage
+# instrumentation; the rest of the library is not needed.
+set(CHOP_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+add_executable(chop_fuzz_reader
+  fuzz_reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/diag/diagnostic.cpp
+  ${PROJECT_SOURCE_DIR}/src/sexpr/reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/lang/terms.cpp
+  ${PROJECT_SOURCE_DIR}/src/lang/builder.cpp
+  ${PROJECT_SOURCE_DIR}/src/lang/printer.cpp
+  ${PROJECT_SOURCE_DIR}/src/lang/checks.cpp)
+target_include_directories(chop_fuzz_reader PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(chop_fuzz_reader PRIVATE ${CHOP_FUZZ_FLAGS} -g)
+target_link_options(chop_fuzz_reader PRIVATE ${CHOP_FUZZ_FLAGS})
