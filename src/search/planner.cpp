@@ -1,6 +1,9 @@
 #include "search/planner.h"
 
 #include <algorithm>
+#include <limits>
+
+#include "lang/printer.h"
 
 namespace chop::search {
 
@@ -104,6 +107,8 @@ private:
   TermId atom_value(TermId t, uint32_t frame, const lang::Effect* where);
   void instantiate(const lang::TaskTree& t, uint32_t frame, std::vector<TermId>& out);
   void record_plan(uint32_t part);
+  bool keep_cheapest(uint32_t part);
+  double bound() const;
   bool out_of_time();
 
   const lang::Model& model_;
@@ -126,6 +131,40 @@ private:
   bool depth_cut_ = false;
   uint64_t plans_this_part_ = 0;
 };
+
+// optimize_cost: the cost a branch must stay below to be worth finishing.
+double Search::bound() const {
+  const uint64_t wanted = limits_.max_plans;
+  if (wanted == 0 || result_.plans.size() < wanted) return std::numeric_limits<double>::infinity();
+  return result_.plans[wanted - 1].cost;
+}
+
+// optimize_cost: records the plan just found among the cheapest kept so far (sorted by
+// cost, ties in the order found), unless the same actions are kept already. Returns
+// false when on_plan asks to stop.
+bool Search::keep_cheapest(uint32_t part) {
+  auto& plans = result_.plans;
+  auto same = [&](const Plan& p) {
+    if (p.cost != cost_ || p.steps.size() != steps_.size()) return false;
+    for (std::size_t i = 0; i < steps_.size(); ++i)
+      if (p.steps[i].action != steps_[i].action) return false;
+    return true;
+  };
+  if (std::any_of(plans.begin(), plans.end(), same)) return true;
+  record_plan(part);
+  std::size_t at = plans.size() - 1;
+  while (at > 0 && plans[at - 1].cost > cost_) --at;
+  std::rotate(plans.begin() + static_cast<std::ptrdiff_t>(at), plans.end() - 1, plans.end());
+  auto& states = result_.final_states;
+  if (limits_.keep_final_states) std::rotate(states.begin() + static_cast<std::ptrdiff_t>(at), states.end() - 1, states.end());
+  const uint64_t wanted = limits_.max_plans;
+  if (wanted != 0 && plans.size() > wanted) {
+    plans.pop_back();
+    if (limits_.keep_final_states) states.pop_back();
+  }
+  ++result_.stats.bound_improvements;
+  return !on_plan_ || on_plan_(plans[at]);
+}
 
 bool Search::out_of_time() {
   if (limits_.time_limit_seconds <= 0) return false;
@@ -284,6 +323,7 @@ void Search::record_plan(uint32_t part) {
     else plan.tree.nodes[tree_index[n.tree_parent]].children.push_back(tree_index[i]);
   }
   result_.plans.push_back(std::move(plan));
+  if (limits_.keep_final_states) result_.final_states.push_back(state_.atoms());
 }
 
 bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, uint32_t part) {
@@ -313,10 +353,20 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
           return false;
         }
         if (stack_.size() > result_.stats.max_depth) result_.stats.max_depth = stack_.size();
+        if (limits_.optimize_cost && cost_ >= bound()) {
+          ++result_.stats.pruned;
+          stack_.pop_back();
+          break;
+        }
         net_.first_tasks(f.scope, scratch_);
         if (scratch_.empty() && f.scope != net_.root()) {
           f.scope = net_.root();
           net_.first_tasks(f.scope, scratch_);
+        }
+        if (scratch_.empty() && limits_.optimize_cost) {
+          if (!keep_cheapest(part)) return false;
+          stack_.pop_back();
+          break;
         }
         if (scratch_.empty()) {
           record_plan(part);
@@ -381,6 +431,15 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
           PlanStep step;
           step.action = engine_.resolve(op.head, f.frame);
           step.cost = engine_.eval_number(op.cost, f.frame, "the operator's cost");
+          if (limits_.optimize_cost && step.cost < 0)
+            throw PlanningError(op.pos.to_string() + ": the cost of " + lang::term_text(terms_, step.action) + " is " + lang::format_number(step.cost) +
+                                "; finding the cheapest plan needs non-negative operator costs");
+          if (limits_.optimize_cost && cost_ + step.cost >= bound()) {
+            ++result_.stats.pruned;
+            state_.undo_to(f.state_mark);
+            f.phase = Phase::OP_NEXT;
+            break;
+          }
           net_.set_step(f.task, static_cast<uint32_t>(steps_.size()));
           steps_.push_back(step);
           cost_ += step.cost;
@@ -470,7 +529,9 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
       }
     }
   }
-  if (depth_cut_ && (wanted == 0 || plans_this_part_ < wanted)) result_.status = SearchStatus::DEPTH_LIMIT;
+  const uint64_t found = limits_.optimize_cost ? result_.plans.size() : plans_this_part_;
+  if (depth_cut_ && (wanted == 0 || found < wanted)) result_.status = SearchStatus::DEPTH_LIMIT;
+  if (limits_.optimize_cost) result_.optimal = !depth_cut_;
   return true;
 }
 
@@ -505,6 +566,10 @@ SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& lim
     }
     SearchResult r = plan_part(problem.parts[i].atoms, problem.parts[i].tasks, l, i);
     for (auto& p : r.plans) total.plans.push_back(std::move(p));
+    for (auto& st : r.final_states) total.final_states.push_back(std::move(st));
+    total.stats.pruned += r.stats.pruned;
+    total.stats.bound_improvements += r.stats.bound_improvements;
+    total.optimal = (i == 0 || total.optimal) && r.optimal;
     total.stats.nodes += r.stats.nodes;
     total.stats.backtracks += r.stats.backtracks;
     total.stats.satisfier_checks += r.stats.satisfier_checks;

@@ -22,6 +22,12 @@ struct SearchLimits {
   double time_limit_seconds = 0.0;   // 0: none
   uint64_t node_limit = 0;           // 0: none
   uint64_t max_depth = 1'000'000;    // nested search decisions; 0: none
+  // Branch and bound for the cheapest plans: the search goes on past the first plan,
+  // cuts every branch whose cost so far reaches the max_plans-th cheapest plan found,
+  // and returns the max_plans cheapest distinct plans, cheapest first (max_plans 0:
+  // every plan, sorted by cost). Operator costs must be non-negative.
+  bool optimize_cost = false;
+  bool keep_final_states = false;    // fill SearchResult::final_states
 };
 
 enum class SearchStatus {
@@ -36,6 +42,8 @@ struct SearchStats {
   uint64_t backtracks = 0;
   uint64_t satisfier_checks = 0;
   uint64_t max_depth = 0;
+  uint64_t pruned = 0;              // optimize_cost: branches cut by the cost bound
+  uint64_t bound_improvements = 0;  // optimize_cost: plans that entered the kept set
   double seconds = 0.0;
 };
 
@@ -43,6 +51,11 @@ struct SearchResult {
   SearchStatus status = SearchStatus::COMPLETE;
   std::vector<Plan> plans;
   SearchStats stats;
+  // optimize_cost: the plans are proven the cheapest (the search ran to the end, and no
+  // branch was cut at the depth limit).
+  bool optimal = false;
+  // keep_final_states: the state each plan leaves, parallel to `plans`.
+  std::vector<std::vector<lang::TermId>> final_states;
 };
 
 // Raised for errors met while planning: a call that cannot be evaluated, an effect

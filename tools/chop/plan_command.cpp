@@ -22,6 +22,7 @@ struct PlanArgs {
   uint64_t max_depth = 1'000'000;
   std::vector<std::string> plugins;
   std::string output;
+  std::string optimize;  // "cost": branch and bound for the cheapest plans
   CLI::App* app = nullptr;
 };
 
@@ -47,6 +48,10 @@ Command plan_command() {
     a->app->add_option("--max-depth", a->max_depth, "Cut search branches deeper than this (exit code 12 if that loses every plan); 0 for none")
         ->default_str("1000000");
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
+    a->app->add_option("--optimize", a->optimize,
+                       "'cost': search on past the first plan for the cheapest (with --plans N, the N cheapest, cheapest first); "
+                       "with --time-limit, prints the best found so far")
+        ->check(CLI::IsMember({"cost"}));
     a->app->add_option("-o,--output", a->output, "Write the plans to this file instead of standard output");
   };
   c.selected = [a] { return a->app->parsed(); };
@@ -68,6 +73,7 @@ Command plan_command() {
     limits.time_limit_seconds = a->time_limit;
     limits.node_limit = a->node_limit;
     limits.max_depth = a->max_depth;
+    limits.optimize_cost = a->optimize == "cost";
     lang::Model model;
     diag::DiagnosticSink sink;
     if (!load_model(model, a->domain, {a->problem}, sink)) return INPUT_ERROR;
@@ -98,7 +104,12 @@ Command plan_command() {
       std::fprintf(stderr, "nodes: %llu\nbacktracks: %llu\nsatisfier checks: %llu\nmax depth: %llu\ntime: %.6f s\npeak memory: %.1f MiB\n",
                    static_cast<unsigned long long>(s.nodes), static_cast<unsigned long long>(s.backtracks),
                    static_cast<unsigned long long>(s.satisfier_checks), static_cast<unsigned long long>(s.max_depth), s.seconds, peak_memory_mib());
+      if (limits.optimize_cost)
+        std::fprintf(stderr, "pruned branches: %llu\nbound improvements: %llu\n", static_cast<unsigned long long>(s.pruned),
+                     static_cast<unsigned long long>(s.bound_improvements));
     }
+    if (limits.optimize_cost && !result.plans.empty())
+      std::fprintf(stderr, result.optimal ? "chop: optimal: no cheaper plan exists\n" : "chop: best plan found so far, not proven optimal\n");
     switch (result.status) {
       case search::SearchStatus::TIME_LIMIT: std::fputs("chop: time limit reached\n", stderr); return TIME_LIMIT;
       case search::SearchStatus::NODE_LIMIT: std::fputs("chop: node limit reached\n", stderr); return NODE_LIMIT;
