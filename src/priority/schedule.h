@@ -21,6 +21,9 @@ struct ScheduledTask {
   double waiting = 0.0;        // from the request (time 0) until the task is done
   uint32_t first_step = 0;     // the task's actions in the plan: [first_step, first_step + step_count)
   uint32_t step_count = 0;
+  uint32_t position = 0;        // 1-based place in execution order
+  std::string label;            // the task as plans print it, "(send_water person1)"
+  std::vector<uint32_t> steps;  // every action of the task, in plan order (interleaved plans)
 };
 
 struct CategoryTotal {
@@ -36,6 +39,7 @@ struct Schedule {
   std::vector<CategoryTotal> totals;
   double total_waiting = 0.0;
   double makespan = 0.0;
+  bool planned = true;              // false: this order has no plan (times are the table's)
 };
 
 }  // namespace chop::priority

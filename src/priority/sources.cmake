@@ -1,1 +1,6 @@
 # Sources of the priority stage.
+target_sources(chop PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ordering.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timing.cpp
+)
