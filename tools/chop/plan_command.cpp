@@ -6,7 +6,11 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "io/dot_writer.h"
+#include "io/html_writer.h"
+#include "io/json_writer.h"
 #include "io/text_writer.h"
+#include "io/tree_writer.h"
 #include "search/planner.h"
 
 namespace chop::tool {
@@ -22,9 +26,19 @@ struct PlanArgs {
   uint64_t max_depth = 1'000'000;
   std::vector<std::string> plugins;
   std::string output;
+  std::string format = "text";  // text, tree, json, dot or html
   std::string optimize;  // "cost": branch and bound for the cheapest plans
   CLI::App* app = nullptr;
 };
+
+// The plans in the chosen --format.
+std::string render_plans(const std::string& format, const io::PlanReport& report) {
+  if (format == "tree") return io::tree_text(report);
+  if (format == "json") return io::json_text(report);
+  if (format == "dot") return io::dot_text(report);
+  if (format == "html") return io::html_page(report);
+  return io::jshop2_text(*report.model.terms, report.result.plans);
+}
 
 double peak_memory_mib() {
   rusage ru{};
@@ -53,6 +67,11 @@ Command plan_command() {
                        "with --time-limit, prints the best found so far")
         ->check(CLI::IsMember({"cost"}));
     a->app->add_option("-o,--output", a->output, "Write the plans to this file instead of standard output");
+    a->app->add_option("--format", a->format,
+                       "text: as JSHOP2 prints plans; tree: the decomposition, indented; json: one document (docs/json-format.md); "
+                       "dot: a Graphviz graph of the decomposition; html: a self-contained page with the tree, the plan and the schedule")
+        ->check(CLI::IsMember({"text", "tree", "json", "dot", "html"}))
+        ->default_str("text");
   };
   c.selected = [a] { return a->app->parsed(); };
   c.run = [a]() -> int {
@@ -88,7 +107,8 @@ Command plan_command() {
       std::fprintf(stderr, "chop: error while planning: %s\n", e.what());
       return PLANNING_ERROR;
     }
-    std::string text = io::jshop2_text(*model.terms, result.plans);
+    const priority::Schedule* schedule = nullptr;  // the schedule of the first plan, when one was asked for
+    std::string text = render_plans(a->format, io::PlanReport{model, result, model.problems.front().name, schedule});
     if (a->output.empty()) {
       std::fwrite(text.data(), 1, text.size(), stdout);
     } else {
