@@ -1,1 +1,6 @@
 # Sources of the exec stage.
+target_sources(chop PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/events.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/world.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/executive.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/simulation.cpp)

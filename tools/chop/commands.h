@@ -29,5 +29,6 @@ bool load_plugins(const std::vector<std::string>& paths, logic::FunctionTable& t
 
 Command check_command();
 Command plan_command();
+Command run_command();
 
 }  // namespace chop::tool

@@ -1,0 +1,68 @@
+// The events of a dynamic run, read from `(defevents name domain (at T what)...)`:
+// requests that arrive, action failures with what they changed, and world changes.
+// Also the per-operator durations of `(defdurations name (!op time)...)`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "diag/diagnostic.h"
+#include "lang/model.h"
+#include "sexpr/reader.h"
+
+namespace chop::exec {
+
+enum class EventKind : uint8_t {
+  REQUEST,  // (at T (task args...))
+  FAIL,     // (at T (fails !op (add atoms...) (del atoms...)))
+  CHANGE,   // (at T (change (add atoms...) (del atoms...)))
+};
+
+// Atoms that appear and disappear in the world.
+struct WorldChange {
+  std::vector<lang::TermId> add;
+  std::vector<lang::TermId> del;
+};
+
+struct Event {
+  EventKind kind = EventKind::REQUEST;
+  double time = 0.0;
+  lang::TermId task = 0;        // REQUEST: the task term
+  lang::SymbolId op = 0;        // FAIL: the operator name, e.g. !vacuum
+  WorldChange change;           // FAIL, CHANGE
+  diag::SourcePos pos;
+};
+
+struct EventsFile {
+  std::string name;
+  std::string domain;
+  diag::SourcePos pos;
+  std::vector<Event> events;  // in time order; events at the same time in file order
+};
+
+// Throw diag::InputError: "file:line:col: error: expected ..., found ...". Terms are
+// interned in `terms` (lower-cased, as the domain loader does).
+EventsFile read_events(const sexpr::Tree& tree, lang::TermStore& terms);
+EventsFile read_events_file(const std::string& path, lang::TermStore& terms);
+EventsFile read_events_text(std::string name, std::string text, lang::TermStore& terms);
+
+// Warns about events for another domain, requests that name no task of the domain,
+// and failures of operators the domain does not have.
+void check_events(const EventsFile& events, const lang::Model& model, diag::DiagnosticSink& sink);
+
+// How long each operator's actions last; operators not listed last their cost.
+struct Durations {
+  std::string name;
+  diag::SourcePos pos;
+  std::unordered_map<std::string, double> by_operator;  // "!move" -> time
+  std::unordered_map<std::string, diag::SourcePos> where;
+};
+
+Durations read_durations(const sexpr::Tree& tree);
+Durations read_durations_file(const std::string& path);
+Durations read_durations_text(std::string name, std::string text);
+void check_durations(const Durations& durations, const lang::Model& model, diag::DiagnosticSink& sink);
+
+}  // namespace chop::exec

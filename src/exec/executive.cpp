@@ -1,0 +1,521 @@
+#include "exec/executive.h"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <stdexcept>
+
+#include "lang/printer.h"
+
+namespace chop::exec {
+
+using lang::TermId;
+
+const char* policy_name(Policy p) {
+  switch (p) {
+    case Policy::PRIORITY: return "priority";
+    case Policy::ARRIVAL: return "arrival";
+    case Policy::JSHOP2: return "jshop2";
+  }
+  return "?";
+}
+
+const char* status_name(RequestStatus s) {
+  switch (s) {
+    case RequestStatus::WAITING: return "waiting";
+    case RequestStatus::RUNNING: return "running";
+    case RequestStatus::DONE: return "done";
+    case RequestStatus::IMPOSSIBLE: return "impossible";
+  }
+  return "?";
+}
+
+const char* log_kind_name(LogKind k) {
+  switch (k) {
+    case LogKind::ARRIVE: return "arrive";
+    case LogKind::REPLAN: return "replan";
+    case LogKind::PREEMPT: return "preempt";
+    case LogKind::START: return "start";
+    case LogKind::FINISH: return "finish";
+    case LogKind::FAIL: return "fail";
+    case LogKind::CHANGE: return "change";
+    case LogKind::DONE: return "done";
+    case LogKind::IMPOSSIBLE: return "impossible";
+    case LogKind::NOTE: return "note";
+  }
+  return "?";
+}
+
+namespace {
+
+lang::TaskTree atom_tree(const lang::TermStore& ts, TermId task, bool immediate) {
+  lang::TaskTree t;
+  t.is_atom = true;
+  t.immediate = immediate;
+  t.task = task;
+  t.name = ts.symbol_of(ts.head(task));
+  t.arity = static_cast<uint32_t>(ts.elements(task).size() - 1);
+  return t;
+}
+
+lang::TaskTree list_tree(bool ordered) {
+  lang::TaskTree t;
+  t.is_atom = false;
+  t.ordered = ordered;
+  return t;
+}
+
+std::string fmt_time(double t) {
+  std::string s = lang::format_number(t);
+  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
+  return s;
+}
+
+bool is_task_term(const lang::TermStore& ts, TermId t) {
+  return ts.kind(t) == lang::TermKind::CONS && ts.kind(ts.head(t)) == lang::TermKind::SYMBOL && ts.ground(t);
+}
+
+}  // namespace
+
+Executive::Executive(const lang::Model& model, const logic::FunctionTable& functions, const priority::PriorityTable* table,
+                     std::vector<TermId> initial_world, ExecutiveOptions options)
+    : model_(model), functions_(functions), table_(table), options_(std::move(options)), planner_(model, functions), world_(std::move(initial_world)) {}
+
+std::string Executive::text(TermId t) const { return lang::term_text(*model_.terms, t); }
+
+double Executive::duration_of(TermId action, double cost) const { return options_.duration ? options_.duration(action, cost) : cost; }
+
+void Executive::add_log(double time, LogKind kind, int request, std::string text) {
+  if (options_.log) log_.push_back({time, kind, request, std::move(text)});
+}
+
+bool Executive::idle() const { return !running_ && open_.empty(); }
+
+uint32_t Executive::submit(TermId task, double time) {
+  now_ = std::max(now_, time);
+  Request r;
+  r.id = static_cast<uint32_t>(requests_.size());
+  r.task = task;
+  r.arrival = time;
+  r.work = {task};
+  const lang::TermStore& ts = *model_.terms;
+  std::string detail;
+  if (table_ && is_task_term(ts, task)) {
+    priority::TaskPriority p = table_->find(model_.name(ts.symbol_of(ts.head(task))));
+    if (p.category) {
+      r.category = p.category->name;
+      r.rank = p.category->rank;
+      r.table_time = p.entry->time;
+      r.preempts = options_.preempt_rank > 0 && r.rank <= options_.preempt_rank;
+      detail = " [" + r.category + ", rank " + std::to_string(r.rank) + ", time " + fmt_time(r.table_time) + "]";
+    }
+  }
+  if (detail.empty()) detail = " [not in the priority table]";
+  requests_.push_back(std::move(r));
+  uint32_t id = requests_.back().id;
+  add_log(time, LogKind::ARRIVE, static_cast<int>(id), text(task) + " arrives" + detail);
+  if (!is_task_term(ts, task)) {
+    mark_impossible(id, time, text(task) + " is not a ground task (name args...)");
+    return id;
+  }
+  open_.push_back(id);
+  dirty_ = true;
+  return id;
+}
+
+void Executive::change_world(const WorldChange& change, double time) {
+  now_ = std::max(now_, time);
+  world_.apply(change);
+  std::string t = "world:";
+  for (TermId a : change.del) t += " -" + text(a);
+  for (TermId a : change.add) t += " +" + text(a);
+  add_log(time, LogKind::CHANGE, -1, std::move(t));
+  dirty_ = true;
+}
+
+std::optional<NextAction> Executive::next_action(double time) {
+  if (running_) throw std::logic_error("next_action() while an action is running");
+  now_ = std::max(now_, time);
+  if (options_.replan_every_action) dirty_ = true;
+  // Each pass either returns, or replans (at most once unless a planned action turns
+  // out not to apply, which marks its request impossible and so makes progress).
+  for (int guard = 0; guard < 100000; ++guard) {
+    finish_requests(time);
+    if (dirty_ || (agenda_.empty() && !open_.empty())) {
+      replan(time);
+      dirty_ = false;
+      finish_requests(time);
+    }
+    if (agenda_.empty()) return std::nullopt;
+    Segment& s = agenda_.front();
+    if (s.executed >= s.plan.steps.size()) continue;
+    const search::PlanStep& step = s.plan.steps[s.executed];
+    uint32_t r = s.step_request[s.executed];
+    std::string why;
+    std::optional<ActionEffects> fx = action_effects(model_, functions_, world_.atoms(), step.action, &why);
+    if (!fx) {
+      mark_impossible(r, time, "its planned action " + text(step.action) + " does not apply: " + why);
+      dirty_ = true;
+      continue;
+    }
+    Request& q = requests_[r];
+    if (q.start < 0) q.start = time;
+    q.status = RequestStatus::RUNNING;
+    current_ = static_cast<int>(r);
+    running_ = NextAction{step.action, step.cost, r};
+    running_effects_ = std::move(fx);
+    running_start_ = time;
+    add_log(time, LogKind::START, static_cast<int>(r), "start " + text(step.action) + " for " + text(q.task));
+    return running_;
+  }
+  throw std::logic_error("the executive made no progress");
+}
+
+void Executive::action_done(double time) {
+  if (!running_) throw std::logic_error("action_done() with no action running");
+  now_ = std::max(now_, time);
+  world_.apply(running_effects_->changes);
+  Request& q = requests_[running_->request];
+  ++q.actions;
+  add_log(time, LogKind::FINISH, static_cast<int>(q.id), "finish " + text(running_->action));
+  ++agenda_.front().executed;
+  running_.reset();
+  running_effects_.reset();
+  finish_requests(time);
+}
+
+void Executive::action_failed(const WorldChange& change, double time) {
+  if (!running_) throw std::logic_error("action_failed() with no action running");
+  now_ = std::max(now_, time);
+  world_.apply(change);
+  Request& q = requests_[running_->request];
+  ++q.actions;
+  ++q.failures;
+  std::string t = text(running_->action) + " failed";
+  for (TermId a : change.del) t += " -" + text(a);
+  for (TermId a : change.add) t += " +" + text(a);
+  add_log(time, LogKind::FAIL, static_cast<int>(q.id), std::move(t));
+  running_.reset();
+  running_effects_.reset();
+  dirty_ = true;
+}
+
+void Executive::finish_requests(double time) {
+  while (!agenda_.empty()) {
+    Segment& s = agenda_.front();
+    for (std::size_t i = 0; i < s.requests.size(); ++i) {
+      Request& q = requests_[s.requests[i]];
+      if (q.status == RequestStatus::DONE || q.status == RequestStatus::IMPOSSIBLE) continue;
+      if (s.last_step[i] >= static_cast<int>(s.executed)) continue;
+      q.status = RequestStatus::DONE;
+      if (q.start < 0) q.start = time;
+      q.finish = time;
+      q.work.clear();
+      open_.erase(std::find(open_.begin(), open_.end(), q.id));
+      if (current_ == static_cast<int>(q.id)) current_ = -1;
+      add_log(time, LogKind::DONE, static_cast<int>(q.id), text(q.task) + " done, response " + fmt_time(q.finish - q.arrival));
+    }
+    if (s.executed < s.plan.steps.size()) break;
+    agenda_.erase(agenda_.begin());
+  }
+}
+
+void Executive::mark_impossible(uint32_t r, double time, std::string reason) {
+  Request& q = requests_[r];
+  q.status = RequestStatus::IMPOSSIBLE;
+  q.finish = time;
+  q.reason = std::move(reason);
+  q.work.clear();
+  if (auto it = std::find(open_.begin(), open_.end(), r); it != open_.end()) open_.erase(it);
+  if (current_ == static_cast<int>(r)) current_ = -1;
+  // Drop its steps from the agenda: segments that serve it alone go, shared ones are replanned.
+  for (auto it = agenda_.begin(); it != agenda_.end();) {
+    if (std::find(it->requests.begin(), it->requests.end(), r) == it->requests.end()) {
+      ++it;
+    } else if (it->requests.size() == 1) {
+      it = agenda_.erase(it);
+    } else {
+      dirty_ = true;
+      ++it;
+    }
+  }
+  add_log(time, LogKind::IMPOSSIBLE, static_cast<int>(r), text(q.task) + " impossible: " + q.reason);
+}
+
+bool Executive::before(const Request& a, const Request& b) const {
+  if (options_.policy == Policy::PRIORITY) {
+    int ra = a.rank > 0 ? a.rank : INT_MAX, rb = b.rank > 0 ? b.rank : INT_MAX;
+    if (ra != rb) return ra < rb;
+    if (a.table_time != b.table_time) return a.table_time < b.table_time;
+  }
+  if (a.arrival != b.arrival) return a.arrival < b.arrival;
+  return a.id < b.id;
+}
+
+std::vector<TermId> Executive::remaining_work(uint32_t r) const {
+  for (const Segment& s : agenda_) {
+    auto pos = std::find(s.requests.begin(), s.requests.end(), r);
+    if (pos == s.requests.end()) continue;
+    const auto& nodes = s.plan.tree.nodes;
+    // Children are created after their parents, so one backward pass classifies every subtree.
+    std::vector<uint8_t> flags(nodes.size(), 0);  // 1: has a step done, 2: has a step not done
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+      const search::TreeNode& n = nodes[i];
+      if (n.primitive && n.step != UINT32_MAX) flags[i] = n.step < s.executed ? 1 : 2;
+      for (uint32_t c : n.children) flags[i] |= flags[c];
+    }
+    // Walk the unfinished part: in a list of siblings, a subtree without steps that comes
+    // before a sibling with steps done was done too (a `goto` that found the robot there).
+    std::vector<TermId> out;
+    auto walk = [&](auto&& self, const std::vector<uint32_t>& list) -> void {
+      std::size_t last_done = 0;
+      for (std::size_t k = 0; k < list.size(); ++k)
+        if (flags[list[k]] & 1) last_done = k + 1;
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        uint32_t i = list[k];
+        if (flags[i] == 1 || (flags[i] == 0 && k < last_done)) continue;
+        if (flags[i] == 3) self(self, nodes[i].children);
+        else out.push_back(nodes[i].task);
+      }
+    };
+    walk(walk, s.roots[static_cast<std::size_t>(pos - s.requests.begin())]);
+    return out;
+  }
+  return requests_[r].work;
+}
+
+std::optional<search::Plan> Executive::plan_tasks(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, std::string& why) {
+  ++stats_.planner_calls;
+  search::SearchResult res;
+  try {
+    res = planner_.plan_part(atoms, tasks, options_.limits);
+  } catch (const search::PlanningError& e) {
+    why = std::string("planning error: ") + e.what();
+    return std::nullopt;
+  }
+  stats_.nodes += res.stats.nodes;
+  if (!res.plans.empty()) return std::move(res.plans.front());
+  switch (res.status) {
+    case search::SearchStatus::NODE_LIMIT: why = "the search gave up at its node limit (" + std::to_string(res.stats.nodes) + " nodes)"; break;
+    case search::SearchStatus::TIME_LIMIT: why = "the search gave up at its time limit"; break;
+    case search::SearchStatus::DEPTH_LIMIT: why = "the search gave up at its depth limit"; break;
+    case search::SearchStatus::COMPLETE: why = "no decomposition exists from the current state (" + std::to_string(res.stats.nodes) + " search nodes)"; break;
+  }
+  return std::nullopt;
+}
+
+bool Executive::plan_alone(uint32_t r, World& projected, std::string& why) {
+  Request& q = requests_[r];
+  const lang::TermStore& ts = *model_.terms;
+  auto tree_of = [&](const std::vector<TermId>& work) {
+    lang::TaskTree t = list_tree(true);
+    for (TermId w : work) t.children.push_back(atom_tree(ts, w, false));
+    return t;
+  };
+  std::optional<search::Plan> plan;
+  std::string search_why;
+  if (!q.work.empty()) plan = plan_tasks(projected.atoms(), tree_of(q.work), search_why);
+  if (!plan && !(q.work.size() == 1 && q.work[0] == q.task)) {
+    plan = plan_tasks(projected.atoms(), tree_of({q.task}), search_why);
+    if (plan) q.work = {q.task};
+  }
+  if (!plan) {
+    why = explain_failure(model_, functions_, projected.atoms(), q.task, search_why);
+    return false;
+  }
+  Segment s;
+  s.requests = {r};
+  s.roots = {plan->tree.roots};
+  s.last_step = {static_cast<int>(plan->steps.size()) - 1};
+  s.step_request.assign(plan->steps.size(), r);
+  for (const auto& step : plan->steps) {
+    std::optional<ActionEffects> fx = action_effects(model_, functions_, projected.atoms(), step.action, nullptr);
+    if (fx) projected.apply(fx->changes);
+  }
+  s.plan = std::move(*plan);
+  agenda_.push_back(std::move(s));
+  return true;
+}
+
+void Executive::plan_in_order(const std::vector<uint32_t>& order, double time) {
+  World projected = world_;
+  bool ahead = false;  // some planned request ahead has steps: the world will have moved
+  for (uint32_t r : order) {
+    std::string why;
+    if (plan_alone(r, projected, why)) {
+      if (!agenda_.back().plan.steps.empty()) ahead = true;
+      continue;
+    }
+    if (!ahead) mark_impossible(r, time, why);
+  }
+}
+
+bool Executive::plan_together(const std::vector<uint32_t>& order, double) {
+  const lang::TermStore& ts = *model_.terms;
+  lang::TaskTree all = list_tree(false);
+  std::vector<std::size_t> counts;
+  for (uint32_t r : order) {
+    const Request& q = requests_[r];
+    if (q.work.size() == 1) {
+      all.children.push_back(atom_tree(ts, q.work[0], q.preempts));
+    } else {
+      lang::TaskTree sub = list_tree(true);
+      for (TermId w : q.work) sub.children.push_back(atom_tree(ts, w, q.preempts));
+      all.children.push_back(std::move(sub));
+    }
+    counts.push_back(q.work.size());
+  }
+  std::string why;
+  std::optional<search::Plan> plan = plan_tasks(world_.atoms(), all, why);
+  if (!plan) return false;
+  Segment s;
+  s.requests = order;
+  s.step_request.assign(plan->steps.size(), UINT32_MAX);
+  std::size_t next_root = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    std::vector<uint32_t> roots(plan->tree.roots.begin() + static_cast<std::ptrdiff_t>(next_root),
+                                plan->tree.roots.begin() + static_cast<std::ptrdiff_t>(next_root + counts[i]));
+    next_root += counts[i];
+    int last = -1;
+    std::vector<uint32_t> stack = roots;
+    while (!stack.empty()) {
+      const search::TreeNode& n = plan->tree.nodes[stack.back()];
+      stack.pop_back();
+      if (n.primitive && n.step != UINT32_MAX) {
+        s.step_request[n.step] = order[i];
+        last = std::max(last, static_cast<int>(n.step));
+      }
+      for (uint32_t c : n.children) stack.push_back(c);
+    }
+    s.roots.push_back(std::move(roots));
+    s.last_step.push_back(last);
+  }
+  s.plan = std::move(*plan);
+  agenda_.push_back(std::move(s));
+  return true;
+}
+
+void Executive::replan(double time) {
+  auto t0 = std::chrono::steady_clock::now();
+  ++stats_.replans;
+  for (uint32_t r : open_) requests_[r].work = remaining_work(r);
+  agenda_.clear();
+  std::vector<uint32_t> order = open_;
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return before(requests_[a], requests_[b]); });
+  if (options_.policy != Policy::JSHOP2 && current_ >= 0) {
+    Request& cur = requests_[static_cast<uint32_t>(current_)];
+    int cur_rank = cur.rank > 0 ? cur.rank : INT_MAX;
+    const Request* by = nullptr;
+    if (options_.policy == Policy::PRIORITY)
+      for (uint32_t r : order)
+        if (requests_[r].preempts && requests_[r].rank < cur_rank) {
+          by = &requests_[r];
+          break;
+        }
+    if (by) {
+      ++cur.preemptions;
+      add_log(time, LogKind::PREEMPT, static_cast<int>(by->id), text(by->task) + " preempts " + text(cur.task));
+      current_ = -1;
+    } else {
+      order.erase(std::find(order.begin(), order.end(), cur.id));
+      order.insert(order.begin(), cur.id);
+    }
+  }
+  bool together = options_.policy == Policy::JSHOP2 && !order.empty() && plan_together(order, time);
+  if (!together) plan_in_order(order, time);
+  if (options_.log) {
+    std::string t = std::string("replan (") + policy_name(options_.policy) + "):";
+    if (order.empty()) t += " nothing to do";
+    const char* sep = " ";
+    for (uint32_t r : order) {
+      const Request& q = requests_[r];
+      t += sep;
+      sep = "; ";
+      t += text(q.task);
+      if (q.status == RequestStatus::IMPOSSIBLE) {
+        t += " impossible";
+        continue;
+      }
+      std::size_t steps = 0;
+      bool planned = false;
+      for (const Segment& s : agenda_)
+        for (std::size_t k = 0; k < s.step_request.size(); ++k)
+          if (s.step_request[k] == r) ++steps;
+      for (const Segment& s : agenda_)
+        if (std::find(s.requests.begin(), s.requests.end(), r) != s.requests.end()) planned = true;
+      if (!planned) t += " waits (does not plan after the others)";
+      else t += " " + std::to_string(steps) + (steps == 1 ? " action" : " actions");
+    }
+    if (together) t += " [one task list]";
+    add_log(time, LogKind::REPLAN, -1, std::move(t));
+  }
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats_.replan_seconds += secs;
+  stats_.max_replan_seconds = std::max(stats_.max_replan_seconds, secs);
+}
+
+ExecSchedule Executive::schedule() const {
+  ExecSchedule out;
+  out.policy = options_.policy;
+  for (const Request& q : requests_) {
+    ScheduleEntry e;
+    e.request = q.id;
+    e.task = q.task;
+    e.category = q.category;
+    e.rank = q.rank;
+    e.status = q.status;
+    e.arrival = q.arrival;
+    e.start = q.start;
+    e.finish = q.finish;
+    e.reason = q.reason;
+    e.actions = q.actions;
+    e.failures = q.failures;
+    e.preemptions = q.preemptions;
+    if (q.status == RequestStatus::DONE) e.response = q.finish - q.arrival;
+    out.entries.push_back(std::move(e));
+  }
+  // Forecast the unfinished ones from the agenda.
+  double t = running_ ? running_start_ + duration_of(running_->action, running_->cost) : now_;
+  for (const Segment& s : agenda_) {
+    for (std::size_t i = 0; i < s.requests.size(); ++i) {
+      ScheduleEntry& e = out.entries[s.requests[i]];
+      if (e.status == RequestStatus::DONE || e.status == RequestStatus::IMPOSSIBLE) continue;
+      e.projected = true;
+      if (e.start < 0) e.start = t;
+      if (s.last_step[i] < static_cast<int>(s.executed)) e.finish = t;
+    }
+    for (uint32_t k = s.executed + (running_ && &s == &agenda_.front() ? 1u : 0u); k < s.plan.steps.size(); ++k) {
+      ScheduleEntry& e = out.entries[s.step_request[k]];
+      if (e.start < 0 || (e.projected && e.actions == 0 && e.start > t)) e.start = t;
+      t += duration_of(s.plan.steps[k].action, s.plan.steps[k].cost);
+      for (std::size_t i = 0; i < s.requests.size(); ++i)
+        if (s.last_step[i] == static_cast<int>(k)) out.entries[s.requests[i]].finish = t;
+    }
+  }
+  ScheduleTotals& tot = out.totals;
+  tot.requests = requests_.size();
+  if (table_)
+    for (const auto& c : table_->categories()) tot.categories.push_back({c.name, c.rank, 0, 0.0});
+  std::sort(tot.categories.begin(), tot.categories.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
+  for (const ScheduleEntry& e : out.entries) {
+    if (e.status == RequestStatus::DONE) {
+      ++tot.done;
+      tot.total_response += e.response;
+      tot.max_response = std::max(tot.max_response, e.response);
+      tot.makespan = std::max(tot.makespan, e.finish);
+      for (auto& c : tot.categories)
+        if (c.name == e.category) {
+          ++c.done;
+          c.total_response += e.response;
+        }
+    } else if (e.status == RequestStatus::IMPOSSIBLE) {
+      ++tot.impossible;
+    } else {
+      ++tot.unfinished;
+    }
+  }
+  if (tot.done) tot.mean_response = tot.total_response / static_cast<double>(tot.done);
+  return out;
+}
+
+}  // namespace chop::exec

@@ -1,0 +1,210 @@
+// The executive a robot's control loop drives: requests (task terms) arrive at any
+// time; the loop asks for the next action, runs it, and reports it done or failed
+// (with what changed in the world). Between actions the executive replans from the
+// current world, whenever something changed since the last plan (a request arrived,
+// an action failed, the world changed), with every unfinished request's remaining
+// work, ordered by the policy:
+//
+//  - PRIORITY: category rank, then shorter execution time (both from the priority
+//    table), then arrival. The running request keeps the robot until it is done,
+//    except that a request of a preempting category (rank <= preempt_rank, the
+//    emergencies) takes it at the next action boundary; the preempted request is
+//    resumed later, replanned from the world it is then in.
+//  - ARRIVAL: arrival order, never preempting (a baseline).
+//  - JSHOP2: every unfinished request in arrival order in one `:unordered` task list,
+//    emergencies `:immediate`, planned as a whole as JSHOP2 would (a baseline); the
+//    actions of different requests may interleave.
+//
+// A request's remaining work is what its decomposition tree has not done yet: the
+// unexecuted subtrees, in order. When that no longer plans (the world moved under
+// it), the request's task is planned again from scratch; when that fails too and the
+// request is next to run, it is reported impossible, with the reason. Requests that
+// do not plan behind others are kept waiting and tried again when their turn comes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exec/events.h"
+#include "exec/world.h"
+#include "lang/model.h"
+#include "logic/functions.h"
+#include "priority/table.h"
+#include "search/plan.h"
+#include "search/planner.h"
+
+namespace chop::exec {
+
+enum class Policy : uint8_t { PRIORITY, ARRIVAL, JSHOP2 };
+const char* policy_name(Policy p);  // "priority", "arrival", "jshop2"
+
+enum class RequestStatus : uint8_t {
+  WAITING,     // not started yet, or preempted and waiting to resume
+  RUNNING,     // one of its actions has run and it is not finished
+  DONE,
+  IMPOSSIBLE,  // could not be planned when its turn came; see `reason`
+};
+const char* status_name(RequestStatus s);  // "waiting", "running", "done", "impossible"
+
+struct Request {
+  uint32_t id = 0;             // position in arrival order
+  lang::TermId task = 0;
+  double arrival = 0.0;
+  std::string category;        // empty when the table does not list the task
+  int rank = 0;                // 0 when unlisted (ordered after every category)
+  double table_time = 0.0;     // execution time from the table (0 when unlisted)
+  RequestStatus status = RequestStatus::WAITING;
+  double start = -1.0;         // its first action started (or it was found to need none)
+  double finish = -1.0;        // done, or found impossible
+  std::string reason;          // IMPOSSIBLE: why
+  uint32_t actions = 0;        // actions executed for it
+  uint32_t failures = 0;       // of them, failed
+  uint32_t preemptions = 0;    // times an emergency took the robot from it
+  bool preempts = false;       // of a preempting category
+  std::vector<lang::TermId> work;  // remaining work as of the last plan (task terms)
+};
+
+enum class LogKind : uint8_t { ARRIVE, REPLAN, PREEMPT, START, FINISH, FAIL, CHANGE, DONE, IMPOSSIBLE, NOTE };
+const char* log_kind_name(LogKind k);  // "arrive", "replan", ...
+
+struct LogEntry {
+  double time = 0.0;
+  LogKind kind = LogKind::ARRIVE;
+  int request = -1;  // the request concerned, or -1
+  std::string text;
+};
+
+struct NextAction {
+  lang::TermId action = 0;
+  double cost = 0.0;
+  uint32_t request = 0;
+};
+
+struct ExecutiveOptions {
+  Policy policy = Policy::PRIORITY;
+  int preempt_rank = 1;           // categories with rank <= this preempt (0: none do)
+  bool log = true;                // keep the log (off for long runs)
+  bool replan_every_action = false;  // replan at every boundary, not only after a change
+  search::SearchLimits limits{1, 0.0, 200'000, 1'000'000};
+  // How long an action lasts, for the projected schedule; default: its cost.
+  std::function<double(lang::TermId action, double cost)> duration;
+};
+
+// One request as the schedule shows it. Unfinished requests have projected times.
+struct ScheduleEntry {
+  uint32_t request = 0;
+  lang::TermId task = 0;
+  std::string category;
+  int rank = 0;
+  RequestStatus status = RequestStatus::WAITING;
+  double arrival = 0.0, start = -1.0, finish = -1.0;
+  double response = -1.0;   // finish - arrival, for requests done
+  bool projected = false;   // start/finish are a forecast from the current plan
+  std::string reason;
+  uint32_t actions = 0, failures = 0, preemptions = 0;
+};
+
+struct ScheduleTotals {
+  std::size_t requests = 0, done = 0, impossible = 0, unfinished = 0;
+  double total_response = 0.0, mean_response = 0.0, max_response = 0.0;
+  double makespan = 0.0;     // last finish
+  struct Category {
+    std::string name;
+    int rank = 0;
+    std::size_t done = 0;
+    double total_response = 0.0;
+  };
+  std::vector<Category> categories;  // by rank
+};
+
+struct ExecSchedule {
+  Policy policy = Policy::PRIORITY;
+  std::vector<ScheduleEntry> entries;  // in arrival order
+  ScheduleTotals totals;
+};
+
+class Executive {
+public:
+  // `table` may be null (every request unlisted); it must outlive the executive.
+  Executive(const lang::Model& model, const logic::FunctionTable& functions, const priority::PriorityTable* table,
+            std::vector<lang::TermId> initial_world, ExecutiveOptions options = {});
+
+  // A request arrives; returns its id. It is planned at the next action boundary.
+  uint32_t submit(lang::TermId task, double time);
+  // The world changed on its own (not through an action).
+  void change_world(const WorldChange& change, double time);
+
+  // At an action boundary: replans if needed and starts the next action; nullopt when
+  // there is nothing to do. Throws std::logic_error while an action is running.
+  std::optional<NextAction> next_action(double time);
+  // The running action finished as planned: its effects now hold.
+  void action_done(double time);
+  // The running action failed: its effects do not hold, `change` does.
+  void action_failed(const WorldChange& change, double time);
+
+  // Adds a line to the log (the driver's own events).
+  void note(double time, std::string text) { add_log(time, LogKind::NOTE, -1, std::move(text)); }
+
+  bool running() const { return running_.has_value(); }
+  const std::optional<NextAction>& running_action() const { return running_; }
+  // No action running and no request unfinished.
+  bool idle() const;
+
+  const std::vector<Request>& requests() const { return requests_; }
+  const std::vector<LogEntry>& log() const { return log_; }
+  const std::vector<lang::TermId>& world() const { return world_.atoms(); }
+  ExecSchedule schedule() const;
+
+  struct Stats {
+    uint64_t replans = 0, planner_calls = 0, nodes = 0;
+    double replan_seconds = 0.0, max_replan_seconds = 0.0;
+  };
+  const Stats& stats() const { return stats_; }
+
+private:
+  // A plan for one or more requests, executed front to back.
+  struct Segment {
+    search::Plan plan;
+    std::vector<uint32_t> step_request;   // request of each step
+    std::vector<uint32_t> requests;       // requests it serves, in task-list order
+    std::vector<std::vector<uint32_t>> roots;  // for each of `requests`, its tree roots
+    std::vector<int> last_step;           // for each of `requests`, its last step (-1: none)
+    uint32_t executed = 0;                // steps done
+  };
+
+  void replan(double time);
+  bool plan_alone(uint32_t r, World& projected, std::string& why);
+  bool plan_together(const std::vector<uint32_t>& order, double time);
+  void plan_in_order(const std::vector<uint32_t>& order, double time);
+  std::vector<lang::TermId> remaining_work(uint32_t r) const;
+  void finish_requests(double time);
+  void mark_impossible(uint32_t r, double time, std::string reason);
+  void add_log(double time, LogKind kind, int request, std::string text);
+  std::optional<search::Plan> plan_tasks(const std::vector<lang::TermId>& atoms, const lang::TaskTree& tasks, std::string& why);
+  double duration_of(lang::TermId action, double cost) const;
+  std::string text(lang::TermId t) const;
+  bool before(const Request& a, const Request& b) const;  // the ordering policy
+
+  const lang::Model& model_;
+  const logic::FunctionTable& functions_;
+  const priority::PriorityTable* table_;
+  ExecutiveOptions options_;
+  search::Planner planner_;
+  World world_;
+  std::vector<Request> requests_;
+  std::vector<uint32_t> open_;          // unfinished requests, in arrival order
+  std::vector<Segment> agenda_;         // the current plan, segment by segment
+  std::optional<NextAction> running_;
+  std::optional<ActionEffects> running_effects_;
+  double now_ = 0.0;                    // time of the latest call
+  double running_start_ = 0.0;
+  int current_ = -1;                    // request that had the robot last, while unfinished
+  bool dirty_ = true;
+  std::vector<LogEntry> log_;
+  Stats stats_;
+};
+
+}  // namespace chop::exec
