@@ -16,7 +16,7 @@ function(chop_add_test name)
     CHOP_BINARY_DIR="${PROJECT_BINARY_DIR}"
     CHOP_TOOL="$<TARGET_FILE:chop_tool>"
     CHOP_TEST_PLUGIN="$<TARGET_FILE:chop_test_plugin>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_library(chop_test_plugin MODULE plugins/jshop2_examples.cpp)

@@ -31,8 +31,28 @@ private:
     throw InputError(std::move(d));
   }
   [[noreturn]] void expected(const NodeRef& at, const std::string& what) { fail(at, "expected " + what + ", found " + at.describe()); }
+  // Reports what a list lacks at the ')' that closes it.
   [[noreturn]] void missing(const NodeRef& list, const std::string& what) {
-    fail(list, "expected " + what + " before ')' closing this list");
+    Diagnostic d{Severity::ERROR, diag::SourcePos{list.pos().file, close_offset(list)}, "expected " + what + ", found ')'", {}};
+    for (auto it = context_.rbegin(); it != context_.rend(); ++it) d.context.push_back(*it);
+    throw InputError(std::move(d));
+  }
+  // Offset of the ')' closing a list: after its last element, past blanks and comments.
+  static uint32_t close_offset(const NodeRef& list) {
+    const std::string& text = list.pos().file->text();
+    std::size_t i = list.pos().offset + 1;
+    if (list.index() == 0) return static_cast<uint32_t>(text.size());  // the whole file
+    std::size_t n = list.size();
+    if (n > 0) {
+      NodeRef last = list[n - 1];
+      i = last.is_list() ? close_offset(last) + 1 : last.pos().offset + last.text().size();
+    }
+    while (i < text.size() && text[i] != ')') {
+      if (text[i] == ';')
+        while (i < text.size() && text[i] != '\n') ++i;
+      else ++i;
+    }
+    return static_cast<uint32_t>(i);
   }
   struct Context {
     Builder& b;
@@ -45,7 +65,7 @@ private:
 
   uint32_t variable(const NodeRef& n) {
     std::string name = n.folded().substr(1);
-    if (name.empty()) fail(n, "expected a variable name after '?'");
+    if (name.empty()) fail(n, "expected a variable name after '?', found a lone '?'");
     for (uint32_t i = 0; i < vars_->names.size(); ++i)
       if (vars_->names[i] == name) return i;
     vars_->names.push_back(name);
@@ -57,7 +77,7 @@ private:
       case sexpr::NodeKind::NUMBER: return terms_.number(n.number());
       case sexpr::NodeKind::SYMBOL: {
         if (is_variable(n)) {
-          if (!vars_) fail(n, "variable '" + std::string(n.text()) + "' where only ground terms are allowed");
+          if (!vars_) fail(n, "expected a ground term " + ground_where_ + ", found variable '" + std::string(n.text()) + "'");
           return terms_.var(variable(n));
         }
         if (is_keyword(n)) expected(n, "a term");
@@ -68,7 +88,10 @@ private:
       case sexpr::NodeKind::DOTTED_LIST: {
         auto items = n.children();
         if (items.empty()) return TermStore::kNil;
-        if (!n.is_dotted() && items[0].is_symbol("call")) return call_term(n, items);
+        if (!n.is_dotted() && items[0].is_symbol("call")) {
+          if (!vars_) fail(n, "expected a ground term " + ground_where_ + ", found a call term");
+          return call_term(n, items);
+        }
         TermId tail = TermStore::kNil;
         if (n.is_dotted()) {
           tail = term(items.back());
@@ -130,7 +153,9 @@ private:
       for (auto& it : items) e.children.push_back(expr(it));
       return e;
     }
-    if (is_keyword(head)) fail(head, "'" + std::string(head.text()) + "' is only allowed at the start of a precondition");
+    if (head.is_symbol(":first") || head.is_symbol(":sort-by"))
+      fail(head, "expected a predicate or a logical connective, found keyword '" + std::string(head.text()) + "' (it may only begin a whole precondition)");
+    if (is_keyword(head)) fail(head, "expected a predicate or a logical connective, found keyword '" + std::string(head.text()) + "'");
     if (is_variable(head)) fail(head, "expected a predicate or a logical connective, found variable '" + std::string(head.text()) + "'");
     if (head.is_symbol("and")) {
       for (std::size_t i = 1; i < items.size(); ++i) e.children.push_back(expr(items[i]));
@@ -142,20 +167,20 @@ private:
       return e;
     }
     if (head.is_symbol("not")) {
-      if (items.size() != 2) fail(head, "'not' takes exactly one logical expression, found " + std::to_string(items.size() - 1));
+      if (items.size() != 2) fail(head, "expected 1 logical expression after 'not', found " + std::to_string(items.size() - 1));
       e.kind = ExprKind::NOT;
       e.children.push_back(expr(items[1]));
       return e;
     }
     if (head.is_symbol("imply")) {
-      if (items.size() != 3) fail(head, "'imply' takes exactly two logical expressions, found " + std::to_string(items.size() - 1));
+      if (items.size() != 3) fail(head, "expected 2 logical expressions after 'imply', found " + std::to_string(items.size() - 1));
       e.kind = ExprKind::IMPLY;
       e.children.push_back(expr(items[1]));
       e.children.push_back(expr(items[2]));
       return e;
     }
     if (head.is_symbol("forall")) {
-      if (items.size() != 4) fail(head, "'forall' takes a variable list and two logical expressions, found " + std::to_string(items.size() - 1) + " arguments");
+      if (items.size() != 4) fail(head, "expected a variable list and 2 logical expressions after 'forall', found " + std::to_string(items.size() - 1) + " elements");
       e.kind = ExprKind::FORALL;
       e.bound = variable_list(items[1]);
       e.children.push_back(expr(items[2]));
@@ -163,7 +188,7 @@ private:
       return e;
     }
     if (head.is_symbol("assign")) {
-      if (items.size() != 3) fail(head, "'assign' takes a variable and a term, found " + std::to_string(items.size() - 1) + " arguments");
+      if (items.size() != 3) fail(head, "expected a variable and a term after 'assign', found " + std::to_string(items.size() - 1) + " elements");
       if (!is_variable(items[1])) expected(items[1], "a variable to assign");
       e.kind = ExprKind::ASSIGN;
       e.var = variable(items[1]);
@@ -197,14 +222,14 @@ private:
     if (n.is_list() && !n.is_dotted() && n.size() > 0 && is_keyword(n[0])) {
       auto items = n.children();
       if (items[0].is_symbol(":first")) {
-        if (items.size() != 2) fail(items[0], "':first' takes one logical expression, found " + std::to_string(items.size() - 1));
+        if (items.size() != 2) fail(items[0], "expected 1 logical expression after ':first', found " + std::to_string(items.size() - 1));
         p.mode = Precondition::Mode::FIRST;
         p.expr = expr(items[1]);
         return p;
       }
       if (items[0].is_symbol(":sort-by")) {
         if (items.size() != 3 && items.size() != 4)
-          fail(items[0], "':sort-by' takes a variable, an optional comparator and a logical expression");
+          fail(items[0], "expected a variable, an optional comparator and a logical expression after ':sort-by', found " + std::to_string(items.size() - 1) + " elements");
         if (!is_variable(items[1])) expected(items[1], "the variable to sort by");
         p.mode = Precondition::Mode::SORT_BY;
         p.sort_var = variable(items[1]);
@@ -253,15 +278,16 @@ private:
     if (!n.is_list() || n.size() == 0) expected(n, "an atom, '(:protection atom)' or '(forall ...)'");
     auto items = n.children();
     if (items[0].is_symbol(":protection")) {
-      if (items.size() != 2) fail(items[0], "':protection' takes one atom, found " + std::to_string(items.size() - 1));
+      if (items.size() != 2) fail(items[0], "expected 1 atom after ':protection', found " + std::to_string(items.size() - 1));
       e.kind = Effect::Kind::PROTECTION;
       if (is_variable(items[1])) e.atom = terms_.var(variable(items[1]));
       else e.atom = atom(items[1], nullptr);
       return e;
     }
     if (items[0].is_symbol("forall")) {
-      if (!allow_forall) fail(items[0], "'forall' effects cannot be nested");
-      if (items.size() != 4) fail(items[0], "a 'forall' effect takes a variable list, a condition and a list of atoms");
+      if (!allow_forall) fail(items[0], "expected an atom or '(:protection atom)' inside a 'forall' effect, found a nested 'forall'");
+      if (items.size() != 4)
+        fail(items[0], "expected a variable list, a condition and a list of atoms after 'forall', found " + std::to_string(items.size() - 1) + " elements");
       e.kind = Effect::Kind::FORALL;
       e.bound = variable_list(items[1]);
       e.condition = expr(items[2]);
@@ -297,6 +323,7 @@ private:
       if (is_keyword(head)) fail(head, "expected ':unordered', ':ordered', ':immediate' or a task, found keyword '" + std::string(head.text()) + "'");
       return task_atom(n, items, 0, false);
     }
+    if (!head.is_list() && !head.is_symbol("nil")) expected(head, "a task name or a task list");
     for (auto& it : items) t.children.push_back(task_tree(it));
     return t;
   }
@@ -332,8 +359,8 @@ private:
     const NodeRef& h = items[0];
     if (!h.is_symbol() || is_variable(h) || is_keyword(h)) fail(h, std::string("expected a task name, found ") + h.describe());
     bool is_prim = h.text()[0] == '!';
-    if (primitive && !is_prim) fail(h, "operator name '" + h.folded() + "' must start with '!'");
-    if (!primitive && is_prim) fail(h, "method head '" + h.folded() + "' names a primitive task; methods decompose compound tasks");
+    if (primitive && !is_prim) fail(h, "expected an operator name starting with '!', found symbol '" + std::string(h.text()) + "'");
+    if (!primitive && is_prim) fail(h, "expected a compound task name in a method head, found primitive task '" + std::string(h.text()) + "'");
     *name = intern(h);
     std::vector<TermId> ts{terms_.symbol(*name)};
     for (std::size_t i = 1; i < items.size(); ++i) ts.push_back(term(items[i]));
@@ -348,8 +375,9 @@ private:
     if (items.size() < 2) missing(n, "an operator head");
     op.head = head(items[1], true, &op.name, &op.arity);
     Context c(*this, "in operator '" + model_.name(op.name) + "'");
-    if (items.size() < 5)
-      fail(items.back(), "an operator needs a head, a precondition, a delete list and an add list; found " + std::to_string(items.size() - 1) + " part" + (items.size() == 2 ? "" : "s"));
+    if (items.size() < 3) missing(n, "a precondition after the operator head");
+    if (items.size() < 4) missing(n, "a delete list after the precondition");
+    if (items.size() < 5) missing(n, "an add list after the delete list");
     if (items.size() > 6) fail(items[6], "unexpected " + items[6].describe() + " after the operator's cost");
     op.pre = precondition(items[2]);
     op.del = effect_list(items[3], "delete");
@@ -403,7 +431,7 @@ private:
     a.head = atom(items[1], &a.pred, "an axiom head '(predicate args...)'");
     a.arity = static_cast<uint32_t>(terms_.elements(a.head).size() - 1);
     Context c(*this, "in axiom '" + model_.name(a.pred) + "'");
-    if (items.size() < 3) missing(n, "at least one condition for the axiom");
+    if (items.size() < 3) missing(n, "a condition after the axiom head");
     for (std::size_t i = 2; i < items.size(); ++i) {
       AxiomBranch b;
       b.pos = items[i].pos();
@@ -425,7 +453,10 @@ private:
   std::vector<NodeRef> single_form(const sexpr::Tree& tree, const char* keyword) {
     auto forms = tree.forms();
     NodeRef file_node(&tree, 0);
-    if (forms.empty()) fail(NodeRef(&tree, 0), std::string("empty input: expected '(") + keyword + " ...)'");
+    if (forms.empty()) {
+      Diagnostic d{Severity::ERROR, diag::SourcePos{tree.file(), static_cast<uint32_t>(tree.file()->text().size())}, std::string("expected '(") + keyword + " ...)', found end of file", {}};
+      throw InputError(std::move(d));
+    }
     if (forms.size() > 1) fail(forms[1], std::string("expected end of file after the '") + keyword + "' form, found " + forms[1].describe());
     const NodeRef& f = forms[0];
     if (!f.is_list() || f.size() == 0 || !f[0].is_symbol(keyword)) fail(f, std::string("expected '(") + keyword + " ...)', found " + (f.is_list() && f.size() > 0 ? "a list starting with " + f[0].describe() : f.describe()));
@@ -442,6 +473,7 @@ private:
   TermStore& terms_;
   diag::DiagnosticSink& sink_;
   VarTable* vars_ = nullptr;
+  std::string ground_where_ = "here";  // where ground terms are required, for messages
   std::vector<std::string> context_;
 };
 
@@ -488,11 +520,13 @@ void Builder::problem(const sexpr::Tree& tree) {
       part.atoms.reserve(atoms.size());
       part.atom_offsets.reserve(atoms.size());
       vars_ = nullptr;  // variables in the state are an error, raised by term()
+      ground_where_ = "in an initial state atom";
       for (auto& a : atoms) {
         part.atoms.push_back(atom(a, nullptr, "a ground atom"));
         part.atom_offsets.push_back(a.pos().offset);
       }
     }
+    ground_where_ = "in a problem's task list";
     part.tasks = task_tree(items[i + 1]);
     p.parts.push_back(std::move(part));
   }

@@ -210,12 +210,13 @@ public:
       check_after_tail(start, ("'" + std::string(tok.substr(0, 40)) + "'").c_str());
       NodeKind kind;
       if (looks_numeric(tok)) {
-        if (!is_number_token(tok)) fail(pos(start), "invalid number '" + std::string(tok.substr(0, 40)) + "'");
+        if (!is_number_token(tok))
+          fail(pos(start), "expected a number (digits, optional fraction and exponent: 12, -1.5, 2e-3), found '" + std::string(tok.substr(0, 40)) + (tok.size() > 40 ? "...'" : "'"));
         kind = NodeKind::NUMBER;
       } else {
         for (std::size_t k = 0; k < tok.size(); ++k)
           if (!is_symbol_char(tok[k]))
-            fail(pos(start + k), "unexpected " + describe_char(static_cast<unsigned char>(tok[k])));
+            fail(pos(start + k), "unexpected " + describe_char(static_cast<unsigned char>(tok[k])) + (tok[k] == '"' ? " (JSHOP2 has no strings)" : ""));
         kind = NodeKind::SYMBOL;
       }
       open.back().children++;
@@ -223,7 +224,7 @@ public:
     }
     if (open.size() > 1) {
       const Node& unclosed = tree.nodes_[open.back().node];
-      fail(pos(unclosed.offset), "unterminated list: '(' is never closed");
+      fail(pos(unclosed.offset), "expected ')' to close this list, found end of file");
     }
     tree.nodes_[0].extent = static_cast<uint32_t>(tree.nodes_.size());
     return tree;

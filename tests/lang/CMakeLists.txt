@@ -1,0 +1,2 @@
+chop_add_test(lang_reject_test test_reject.cpp)
+chop_add_test(lang_roundtrip_test test_roundtrip.cpp)

@@ -1,0 +1,1 @@
+chop_add_test(sexpr_reader_test test_reader.cpp)
