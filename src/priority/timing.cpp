@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace chop::priority {
@@ -58,7 +59,11 @@ void finish(Schedule& s, const std::vector<RequestedTask>& tasks) {
   for (auto& [k, c] : by) s.totals.push_back(c);
 }
 
-std::string num(double v) { return fmt::format("{:g}", v); }
+// Whole numbers without a fraction, others with two decimals; never exponents.
+std::string num(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return fmt::format("{:.0f}", v);
+  return fmt::format("{:.2f}", v);
+}
 
 }  // namespace
 
