@@ -11,6 +11,7 @@
 #include "io/json_writer.h"
 #include "io/text_writer.h"
 #include "io/tree_writer.h"
+#include "priority_options.h"
 #include "search/planner.h"
 
 namespace chop::tool {
@@ -28,6 +29,7 @@ struct PlanArgs {
   std::string output;
   std::string format = "text";  // text, tree, json, dot or html
   std::string optimize;  // "cost": branch and bound for the cheapest plans
+  PriorityOptions priorities;
   CLI::App* app = nullptr;
 };
 
@@ -72,6 +74,7 @@ Command plan_command() {
                        "dot: a Graphviz graph of the decomposition; html: a self-contained page with the tree, the plan and the schedule")
         ->check(CLI::IsMember({"text", "tree", "json", "dot", "html"}))
         ->default_str("text");
+    add_priority_options(*a->app, a->priorities);
   };
   c.selected = [a] { return a->app->parsed(); };
   c.run = [a]() -> int {
@@ -101,13 +104,20 @@ Command plan_command() {
     if (!load_plugins(a->plugins, functions)) return USAGE_ERROR;
     search::Planner planner(model, functions);
     search::SearchResult result;
+    PriorityRun by_priority;
     try {
-      result = planner.plan(model.problems.front(), limits);
+      if (a->priorities.active()) {
+        int code = SUCCESS;
+        if (!run_priorities(a->priorities, model, planner, limits, by_priority, code)) return code;
+        result = by_priority.result;
+      } else {
+        result = planner.plan(model.problems.front(), limits);
+      }
     } catch (const search::PlanningError& e) {
       std::fprintf(stderr, "chop: error while planning: %s\n", e.what());
       return PLANNING_ERROR;
     }
-    const priority::Schedule* schedule = nullptr;  // the schedule of the first plan, when one was asked for
+    const priority::Schedule* schedule = by_priority.schedules.empty() ? nullptr : &by_priority.schedules.front();  // the schedule of the first plan, when one was asked for
     std::string text = render_plans(a->format, io::PlanReport{model, result, model.problems.front().name, schedule});
     if (a->output.empty()) {
       std::fwrite(text.data(), 1, text.size(), stdout);
@@ -119,6 +129,9 @@ Command plan_command() {
         return INPUT_ERROR;
       }
     }
+    // The schedule table follows the plan on stdout (machine formats carry it in the report).
+    if (!(a->output.empty() && (a->format == "json" || a->format == "dot" || a->format == "html")))
+      std::fwrite(by_priority.schedule_text.data(), 1, by_priority.schedule_text.size(), stdout);
     if (a->stats) {
       const auto& s = result.stats;
       std::fprintf(stderr, "nodes: %llu\nbacktracks: %llu\nsatisfier checks: %llu\nmax depth: %llu\ntime: %.6f s\npeak memory: %.1f MiB\n",
