@@ -12,6 +12,10 @@ constexpr uint32_t kBacktrack = UINT32_MAX - 2;  // the alternatives of a choice
 
 Engine::Engine(const lang::Domain& domain, lang::TermStore& terms, const FunctionTable& functions, state::State& state)
     : domain_(domain), terms_(terms), functions_(functions), state_(state) {
+  for (const auto& [pred, list] : domain.axioms_by_pred) {
+    if (pred >= has_axioms_.size()) has_axioms_.resize(pred + 1, 0);
+    has_axioms_[pred] = list.empty() ? 0 : 1;
+  }
   cells_.reserve(1024);
   trail_.reserve(1024);
   arena_.reserve(1024);
@@ -93,6 +97,37 @@ bool Engine::unify(TermId a, uint32_t fa, TermId b, uint32_t fb) {
     p = todo.back();
     todo.pop_back();
   }
+}
+
+// unify() specialised for the hot case: a goal atom against a ground state atom. Walks
+// both lists in step, descending into nested lists such as (goal (on ?x ?y)); a call,
+// or a variable standing for a list tail, goes to the general unify.
+bool Engine::unify_with_ground(TermId p, uint32_t frame, TermId g) {
+  while (true) {
+    const lang::TermNode& pn = terms_.node(p);
+    if (pn.kind != TermKind::CONS) break;
+    const lang::TermNode& gn = terms_.node(g);
+    if (gn.kind != TermKind::CONS) return false;
+    TermId ge = gn.a;
+    Deref d = deref(pn.a, frame);
+    if (d.term != ge) {
+      const lang::TermNode& dn = terms_.node(d.term);
+      if (dn.kind == TermKind::VAR) {
+        if (d.frame != kFreeFrame) set_cell(cell_of(d), Binding{ge, 0});
+      } else if (dn.ground) {
+        return false;
+      } else if (dn.kind == TermKind::CONS) {
+        if (!unify_with_ground(d.term, d.frame, ge)) return false;
+      } else if (!unify(d.term, d.frame, ge, 0)) {
+        return false;
+      }
+    }
+    p = pn.b;
+    g = gn.b;
+  }
+  Deref d = deref(p, frame);
+  if (d.term == g) return true;
+  return unify(d.term, d.frame, g, 0);
 }
 
 TermId Engine::resolve(TermId t, uint32_t frame) {
@@ -202,6 +237,8 @@ uint32_t Engine::step(const Goal& g) {
       return k;
     }
     case ExprKind::ATOM: {
+      int known = ground_check(e.term, g.frame);
+      if (known >= 0) return known ? g.next : backtrack();
       uint32_t r = prove_atom(e.term, g.frame, g.next);
       return r == kBacktrack ? backtrack() : r;
     }
@@ -223,6 +260,10 @@ uint32_t Engine::step(const Goal& g) {
       return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, g.next);
     }
     case ExprKind::NOT: {
+      if (e.children[0].kind == ExprKind::ATOM) {
+        int known = ground_check(e.children[0].term, g.frame);
+        if (known >= 0) return known ? backtrack() : g.next;
+      }
       uint32_t c = push_cp(CpKind::NOT_ALT, g.next);
       uint32_t cf = push_goal(GoalKind::CUT_FAIL, nullptr, 0, c, kDone);
       return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, cf);
@@ -247,23 +288,75 @@ uint32_t Engine::step(const Goal& g) {
   return backtrack();
 }
 
+// The constant at an argument path of a goal atom under the current bindings, or
+// UINT32_MAX when that path holds no constant (see state::term_at_path).
+TermId Engine::goal_path_value(TermId pattern, uint32_t frame, uint32_t path) {
+  auto nth = [&](Deref list, uint32_t n) -> Deref {
+    while (true) {
+      list = deref(list.term, list.frame);
+      if (terms_.kind(list.term) != TermKind::CONS) return {UINT32_MAX, 0};
+      if (n-- == 0) return deref(terms_.head(list.term), list.frame);
+      list.term = terms_.tail(list.term);
+    }
+  };
+  Deref args{terms_.tail(pattern), frame};
+  Deref v = path < 3 ? nth(args, path) : Deref{UINT32_MAX, 0};
+  if (path >= 3) {
+    Deref first = nth(args, 0);
+    if (first.term != UINT32_MAX) v = nth(first, path - 3);
+  }
+  if (v.term == UINT32_MAX || !terms_.ground(v.term)) return UINT32_MAX;
+  return v.term;
+}
+
+// A goal atom whose arguments are all ground and whose predicate has no axioms is a
+// plain membership test: at most one state atom can match and nothing gets bound, so
+// it needs no choicepoint. Returns 1 (holds), 0 (does not) or -1 (not such a goal).
+int Engine::ground_check(TermId pattern, uint32_t frame) {
+  lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
+  if (pred < has_axioms_.size() && has_axioms_[pred]) return -1;
+  TermId first_arg = UINT32_MAX;
+  uint32_t f = frame;
+  for (TermId l = terms_.tail(pattern);; l = terms_.tail(l)) {
+    Deref d = deref(l, f);
+    if (d.term == TermStore::kNil) break;
+    if (terms_.kind(d.term) != TermKind::CONS) return -1;
+    Deref a = deref(terms_.head(d.term), d.frame);
+    if (!terms_.ground(a.term)) return -1;
+    if (first_arg == UINT32_MAX) first_arg = a.term;
+    l = d.term;
+    f = d.frame;
+  }
+  uint32_t path = first_arg == UINT32_MAX || first_arg >= (1u << 29) ? state::kPredPath : 0;
+  ++stats_.atom_checks;
+  for (uint32_t slot = state_.first(pred, path, first_arg); slot != state::kNoSlot; slot = state_.next(slot, path))
+    if (unify_with_ground(pattern, frame, state_.atom_at(slot))) return 1;
+  return 0;
+}
+
 uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
   uint32_t c = push_cp(CpKind::STATE_ATOM, cont);
+  lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
+  // Enumerate the shortest index chain the goal's constants select; every chain keeps
+  // insertion order, so the satisfiers come in the order a full scan would give.
+  uint32_t best_path = state::kPredPath;
+  TermId best_value = 0;
+  uint32_t best_size = state_.chain_size(pred);
+  for (uint32_t p = 0; p < state::kPaths && best_size > 0; ++p) {
+    TermId v = goal_path_value(pattern, frame, p);
+    if (v == UINT32_MAX) continue;
+    uint32_t n = state_.chain_size(pred, p, v);
+    if (n < best_size) {
+      best_size = n;
+      best_path = p;
+      best_value = v;
+    }
+  }
   Choicepoint& cp = choicepoints_[c];
   cp.pattern = pattern;
   cp.frame = frame;
-  lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
-  TermId args = terms_.tail(pattern);
-  cp.by_arg = false;
-  cp.cursor = state::kNoSlot;
-  if (args != TermStore::kNil) {
-    Deref a1 = deref(terms_.head(args), frame);
-    if (terms_.ground(a1.term)) {
-      cp.by_arg = true;
-      cp.cursor = state_.first_with_arg(pred, a1.term);
-    }
-  }
-  if (!cp.by_arg) cp.cursor = state_.first(pred);
+  cp.path = static_cast<uint8_t>(best_path);
+  cp.cursor = best_size == 0 ? state::kNoSlot : state_.first(pred, best_path, best_value);
   return try_state_atoms(c);
 }
 
@@ -271,9 +364,9 @@ uint32_t Engine::try_state_atoms(uint32_t c) {
   Choicepoint& cp = choicepoints_[c];
   uint32_t slot = cp.cursor;
   while (slot != state::kNoSlot) {
-    uint32_t following = cp.by_arg ? state_.next_with_arg(slot) : state_.next(slot);
+    uint32_t following = state_.next(slot, cp.path);
     ++stats_.atom_checks;
-    if (unify(cp.pattern, cp.frame, state_.atom_at(slot), 0)) {
+    if (unify_with_ground(cp.pattern, cp.frame, state_.atom_at(slot))) {
       cp.cursor = following;
       return cp.cont;
     }

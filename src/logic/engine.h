@@ -86,7 +86,7 @@ private:
   struct Choicepoint {
     CpKind kind;
     bool disabled = false;
-    bool by_arg = false;
+    uint8_t path = 0;        // STATE_ATOM: the state chain being enumerated
     std::size_t trail, cells, arena;
     uint32_t cont;           // goal to continue with after this alternative
     const Expr* expr;        // the goal (atom, or, imply)
@@ -115,6 +115,9 @@ private:
   uint32_t backtrack();
   uint32_t prove_atom(TermId pattern, uint32_t frame, uint32_t cont);
   uint32_t try_state_atoms(uint32_t cp_index);
+  bool unify_with_ground(TermId pattern, uint32_t frame, TermId atom);
+  int ground_check(TermId pattern, uint32_t frame);
+  TermId goal_path_value(TermId pattern, uint32_t frame, uint32_t path);
   uint32_t try_axioms(uint32_t cp_index);
   uint32_t start_axiom_branch(uint32_t cp_index);
   TermId atom_of_var(const Expr& e, uint32_t frame);
@@ -134,6 +137,7 @@ private:
     uint32_t fb;
   };
   std::vector<UnifyPair> unify_todo_;
+  std::vector<char> has_axioms_;  // predicate symbol -> some axiom proves it
   std::vector<uint32_t> barriers_;  // choicepoint index of each open solve()
   EngineStats stats_;
 };

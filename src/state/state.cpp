@@ -2,6 +2,29 @@
 
 namespace chop::state {
 
+using lang::TermKind;
+using lang::TermStore;
+
+TermId term_at_path(const TermStore& ts, TermId atom, uint32_t path) {
+  TermId args = ts.tail(atom);
+  auto nth = [&](TermId list, uint32_t n) -> TermId {
+    while (ts.kind(list) == TermKind::CONS) {
+      if (n-- == 0) return ts.head(list);
+      list = ts.tail(list);
+    }
+    return UINT32_MAX;
+  };
+  if (path < 3) return nth(args, path);
+  TermId first = nth(args, 0);
+  if (first == UINT32_MAX || ts.kind(first) != TermKind::CONS) return UINT32_MAX;
+  return nth(first, path - 3);
+}
+
+namespace {
+// Only constants (and other fully ground terms) are indexed; ids must fit in 29 bits.
+bool indexable(const TermStore& ts, TermId t) { return t != UINT32_MAX && ts.ground(t) && t < (1u << 29); }
+}  // namespace
+
 uint32_t State::make_slot(TermId atom) {
   uint32_t s = slot_of(atom);
   if (s != kNoSlot) return s;
@@ -9,10 +32,16 @@ uint32_t State::make_slot(TermId atom) {
   Slot slot;
   slot.atom = atom;
   slot.pred = terms_.symbol_of(terms_.head(atom));
-  TermId rest = terms_.tail(atom);
-  TermId first_arg = rest == lang::TermStore::kNil ? lang::TermStore::kNil : terms_.head(rest);
-  slot.arg_key = arg_key(slot.pred, first_arg);
   slots_.push_back(slot);
+  links_.resize(links_.size() + kPaths);
+  for (uint32_t p = 0; p < kPaths; ++p) {
+    TermId v = term_at_path(terms_, atom, p);
+    if (!indexable(terms_, v)) continue;
+    auto fresh = static_cast<uint32_t>(chains_.size());
+    uint32_t id = chain_ids_.insert(chain_key(slot.pred, p, v), fresh);
+    if (id == fresh) chains_.emplace_back();
+    links_[s * kPaths + p].chain = id;
+  }
   if (atom >= slot_index_.size()) slot_index_.resize(static_cast<std::size_t>(atom) + atom / 2 + 64, kNoSlot);
   slot_index_[atom] = s;
   if (slot.pred >= by_pred_.size()) by_pred_.resize(slot.pred + 1);
@@ -32,12 +61,18 @@ void State::link_tail(uint32_t s) {
   if (c.tail != kNoSlot) slots_[c.tail].next = s;
   else c.head = s;
   c.tail = s;
-  Chain& a = by_arg_[x.arg_key];
-  x.arg_prev = a.tail;
-  x.arg_next = kNoSlot;
-  if (a.tail != kNoSlot) slots_[a.tail].arg_next = s;
-  else a.head = s;
-  a.tail = s;
+  ++c.count;
+  for (uint32_t p = 0; p < kPaths; ++p) {
+    Link& l = links_[s * kPaths + p];
+    if (l.chain == kNoSlot) continue;
+    Chain& ch = chains_[l.chain];
+    l.prev = ch.tail;
+    l.next = kNoSlot;
+    if (ch.tail != kNoSlot) links_[ch.tail * kPaths + p].next = s;
+    else ch.head = s;
+    ch.tail = s;
+    ++ch.count;
+  }
   x.present = true;
   ++present_count_;
 }
@@ -49,32 +84,44 @@ void State::unlink(uint32_t s) {
   else c.head = x.next;
   if (x.next != kNoSlot) slots_[x.next].prev = x.prev;
   else c.tail = x.prev;
-  Chain& a = by_arg_[x.arg_key];
-  if (x.arg_prev != kNoSlot) slots_[x.arg_prev].arg_next = x.arg_next;
-  else a.head = x.arg_next;
-  if (x.arg_next != kNoSlot) slots_[x.arg_next].arg_prev = x.arg_prev;
-  else a.tail = x.arg_prev;
+  --c.count;
+  for (uint32_t p = 0; p < kPaths; ++p) {
+    Link& l = links_[s * kPaths + p];
+    if (l.chain == kNoSlot) continue;
+    Chain& ch = chains_[l.chain];
+    if (l.prev != kNoSlot) links_[l.prev * kPaths + p].next = l.next;
+    else ch.head = l.next;
+    if (l.next != kNoSlot) links_[l.next * kPaths + p].prev = l.prev;
+    else ch.tail = l.prev;
+    --ch.count;
+  }
   x.present = false;
   --present_count_;
 }
 
 // Puts a removed slot back between the neighbours it had; valid because undo is LIFO.
-void State::relink(uint32_t s, const Change& ch) {
+void State::relink(uint32_t s, uint32_t saved) {
   Slot& x = slots_[s];
-  x.prev = ch.prev;
-  x.next = ch.next;
-  x.arg_prev = ch.arg_prev;
-  x.arg_next = ch.arg_next;
+  x.prev = saved_[saved];
+  x.next = saved_[saved + 1];
   Chain& c = by_pred_[x.pred];
   if (x.prev != kNoSlot) slots_[x.prev].next = s;
   else c.head = s;
   if (x.next != kNoSlot) slots_[x.next].prev = s;
   else c.tail = s;
-  Chain& a = by_arg_[x.arg_key];
-  if (x.arg_prev != kNoSlot) slots_[x.arg_prev].arg_next = s;
-  else a.head = s;
-  if (x.arg_next != kNoSlot) slots_[x.arg_next].arg_prev = s;
-  else a.tail = s;
+  ++c.count;
+  for (uint32_t p = 0; p < kPaths; ++p) {
+    Link& l = links_[s * kPaths + p];
+    if (l.chain == kNoSlot) continue;
+    l.prev = saved_[saved + 2 + 2 * p];
+    l.next = saved_[saved + 3 + 2 * p];
+    Chain& ch = chains_[l.chain];
+    if (l.prev != kNoSlot) links_[l.prev * kPaths + p].next = s;
+    else ch.head = s;
+    if (l.next != kNoSlot) links_[l.next * kPaths + p].prev = s;
+    else ch.tail = s;
+    ++ch.count;
+  }
   x.present = true;
   ++present_count_;
 }
@@ -83,15 +130,21 @@ bool State::add(TermId atom) {
   uint32_t s = make_slot(atom);
   if (slots_[s].present) return false;
   link_tail(s);
-  log_.push_back({Change::ADDED, s, atom, 0, 0, 0, 0});
+  log_.push_back({Change::ADDED, s, atom, 0});
   return true;
 }
 
 bool State::remove(TermId atom) {
   uint32_t s = slot_of(atom);
   if (s == kNoSlot || !slots_[s].present) return false;
-  const Slot& x = slots_[s];
-  log_.push_back({Change::REMOVED, s, atom, x.prev, x.next, x.arg_prev, x.arg_next});
+  auto saved = static_cast<uint32_t>(saved_.size());
+  saved_.push_back(slots_[s].prev);
+  saved_.push_back(slots_[s].next);
+  for (uint32_t p = 0; p < kPaths; ++p) {
+    saved_.push_back(links_[s * kPaths + p].prev);
+    saved_.push_back(links_[s * kPaths + p].next);
+  }
+  log_.push_back({Change::REMOVED, s, atom, saved});
   unlink(s);
   return true;
 }
@@ -103,7 +156,7 @@ int State::protection(TermId atom) const {
 
 void State::protect(TermId atom) {
   ++protections_[atom];
-  log_.push_back({Change::PROTECTED, 0, atom, 0, 0, 0, 0});
+  log_.push_back({Change::PROTECTED, 0, atom, 0});
 }
 
 void State::unprotect(TermId atom) {
@@ -111,7 +164,7 @@ void State::unprotect(TermId atom) {
   auto it = protections_.find(atom);
   if (it == protections_.end()) return;
   if (--it->second == 0) protections_.erase(it);
-  log_.push_back({Change::UNPROTECTED, 0, atom, 0, 0, 0, 0});
+  log_.push_back({Change::UNPROTECTED, 0, atom, 0});
 }
 
 void State::undo_to(std::size_t mark) {
@@ -119,7 +172,10 @@ void State::undo_to(std::size_t mark) {
     const Change& c = log_.back();
     switch (c.kind) {
       case Change::ADDED: unlink(c.slot); break;
-      case Change::REMOVED: relink(c.slot, c); break;
+      case Change::REMOVED:
+        relink(c.slot, c.saved);
+        saved_.resize(c.saved);
+        break;
       case Change::PROTECTED:
         if (--protections_[c.atom] == 0) protections_.erase(c.atom);
         break;
@@ -129,11 +185,60 @@ void State::undo_to(std::size_t mark) {
   }
 }
 
-uint32_t State::first(SymbolId pred) const { return pred < by_pred_.size() ? by_pred_[pred].head : kNoSlot; }
+const State::Chain* State::find_chain(SymbolId pred, uint32_t path, TermId value) const {
+  if (path == kPredPath) return pred < by_pred_.size() ? &by_pred_[pred] : nullptr;
+  if (value >= (1u << 29)) return nullptr;
+  uint32_t id = chain_ids_.find(chain_key(pred, path, value));
+  return id == kNoSlot ? nullptr : &chains_[id];
+}
 
-uint32_t State::first_with_arg(SymbolId pred, TermId arg) const {
-  auto it = by_arg_.find(arg_key(pred, arg));
-  return it == by_arg_.end() ? kNoSlot : it->second.head;
+namespace {
+constexpr uint64_t kEmptyKey = ~0ull;
+std::size_t slot_for(uint64_t key, std::size_t mask) { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask; }
+}  // namespace
+
+uint32_t State::ChainIndex::find(uint64_t key) const {
+  if (keys_.empty()) return kNoSlot;
+  std::size_t mask = keys_.size() - 1;
+  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
+    if (keys_[i] == key) return values_[i];
+    if (keys_[i] == kEmptyKey) return kNoSlot;
+  }
+}
+
+uint32_t State::ChainIndex::insert(uint64_t key, uint32_t value) {
+  if ((used_ + 1) * 2 > keys_.size()) grow();
+  std::size_t mask = keys_.size() - 1;
+  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
+    if (keys_[i] == key) return values_[i];
+    if (keys_[i] == kEmptyKey) {
+      keys_[i] = key;
+      values_[i] = value;
+      ++used_;
+      return value;
+    }
+  }
+}
+
+void State::ChainIndex::grow() {
+  std::vector<uint64_t> old_keys = std::move(keys_);
+  std::vector<uint32_t> old_values = std::move(values_);
+  std::size_t size = old_keys.empty() ? 64 : old_keys.size() * 2;
+  keys_.assign(size, kEmptyKey);
+  values_.assign(size, 0);
+  used_ = 0;
+  for (std::size_t i = 0; i < old_keys.size(); ++i)
+    if (old_keys[i] != kEmptyKey) insert(old_keys[i], old_values[i]);
+}
+
+uint32_t State::first(SymbolId pred, uint32_t path, TermId value) const {
+  const Chain* c = find_chain(pred, path, value);
+  return c ? c->head : kNoSlot;
+}
+
+uint32_t State::chain_size(SymbolId pred, uint32_t path, TermId value) const {
+  const Chain* c = find_chain(pred, path, value);
+  return c ? c->count : 0;
 }
 
 std::vector<TermId> State::atoms() const {

@@ -1,7 +1,12 @@
-// The world state: ground atoms kept per predicate in insertion order, indexed by
-// predicate and by (predicate, first argument), with protection counters and an undo
-// log. Deleting and re-inserting on undo keeps every atom at its old place, so
-// enumeration order after a backtrack is exactly what it was before.
+// The world state: ground atoms kept per predicate in insertion order, with protection
+// counters and an undo log. Deleting and re-inserting on undo keeps every atom at its
+// old place, so enumeration order after a backtrack is exactly what it was before.
+//
+// Besides the per-predicate chain, every atom sits on up to kPaths index chains, one
+// for each argument path that holds a constant: arguments 1 to 3, and the first two
+// elements of a list in argument 1 (JSHOP2 domains keep goals as (goal (on a b))).
+// Each chain is itself in insertion order, so enumerating the shortest chain that
+// matches a goal gives the same atoms, in the same order, as scanning the predicate.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +21,11 @@ using lang::SymbolId;
 using lang::TermId;
 
 inline constexpr uint32_t kNoSlot = UINT32_MAX;
+inline constexpr uint32_t kPaths = 5;        // arg1, arg2, arg3, arg1[0], arg1[1]
+inline constexpr uint32_t kPredPath = kPaths;  // "no index": the predicate's own chain
+
+// The term at an argument path of an atom (pred args...), or UINT32_MAX if absent.
+TermId term_at_path(const lang::TermStore& terms, TermId atom, uint32_t path);
 
 class State {
 public:
@@ -35,11 +45,13 @@ public:
   std::size_t mark() const { return log_.size(); }
   void undo_to(std::size_t mark);
 
-  // Enumeration, in insertion order. Slots stay valid across add/remove/undo.
-  uint32_t first(SymbolId pred) const;
-  uint32_t first_with_arg(SymbolId pred, TermId arg) const;
-  uint32_t next(uint32_t slot) const { return slots_[slot].next; }
-  uint32_t next_with_arg(uint32_t slot) const { return slots_[slot].arg_next; }
+  // Enumeration along a chain, in insertion order. `path` is kPredPath for every atom
+  // of the predicate, or an argument path with the constant found there.
+  uint32_t first(SymbolId pred, uint32_t path = kPredPath, TermId value = 0) const;
+  uint32_t next(uint32_t slot, uint32_t path = kPredPath) const {
+    return path == kPredPath ? slots_[slot].next : links_[slot * kPaths + path].next;
+  }
+  uint32_t chain_size(SymbolId pred, uint32_t path = kPredPath, TermId value = 0) const;
   TermId atom_at(uint32_t slot) const { return slots_[slot].atom; }
 
   std::size_t size() const { return present_count_; }
@@ -50,37 +62,56 @@ private:
   struct Slot {
     TermId atom;
     SymbolId pred;
-    uint64_t arg_key;
     uint32_t prev = kNoSlot, next = kNoSlot;
-    uint32_t arg_prev = kNoSlot, arg_next = kNoSlot;
     bool present = false;
   };
+  struct Link {
+    uint32_t chain = kNoSlot;  // index into chains_, or kNoSlot when the path holds no constant
+    uint32_t prev = kNoSlot, next = kNoSlot;
+  };
   struct Chain {
-    uint32_t head = kNoSlot, tail = kNoSlot;
+    uint32_t head = kNoSlot, tail = kNoSlot, count = 0;
   };
   struct Change {
     enum Kind : uint8_t { ADDED, REMOVED, PROTECTED, UNPROTECTED } kind;
-    uint32_t slot;  // ADDED/REMOVED: the slot; PROTECTED/UNPROTECTED: unused
+    uint32_t slot;
     TermId atom;
-    uint32_t prev, next, arg_prev, arg_next;  // REMOVED: links to restore
+    uint32_t saved;  // REMOVED: offset in saved_ of the links to restore
   };
 
   uint32_t slot_of(TermId atom) const { return atom < slot_index_.size() ? slot_index_[atom] : kNoSlot; }
   uint32_t make_slot(TermId atom);
-  static uint64_t arg_key(SymbolId pred, TermId arg) { return (static_cast<uint64_t>(pred) << 32) | arg; }
+  static uint64_t chain_key(SymbolId pred, uint32_t path, TermId value) {
+    return (static_cast<uint64_t>(pred) << 32) ^ (static_cast<uint64_t>(path) << 29) ^ value;
+  }
+  const Chain* find_chain(SymbolId pred, uint32_t path, TermId value) const;
   void link_tail(uint32_t s);
   void unlink(uint32_t s);
-  void relink(uint32_t s, const Change& c);
+  void relink(uint32_t s, uint32_t saved);
 
   const lang::TermStore& terms_;
   std::vector<Slot> slots_;
-  std::vector<uint32_t> slot_index_;  // atom term id -> slot
-  std::vector<Chain> by_pred_;        // predicate symbol -> chain
-  std::unordered_map<uint64_t, Chain> by_arg_;
-  std::vector<SymbolId> pred_order_;  // predicates in first-seen order
-  std::vector<char> pred_seen_;       // predicate symbol -> already in pred_order_
+  std::vector<Link> links_;            // kPaths per slot
+  std::vector<uint32_t> slot_index_;   // atom term id -> slot
+  std::vector<Chain> by_pred_;         // predicate symbol -> chain
+  std::vector<Chain> chains_;          // index chains
+  // Open-addressing map chain key -> index in chains_ (lookups are on the hot path).
+  class ChainIndex {
+  public:
+    uint32_t find(uint64_t key) const;
+    uint32_t insert(uint64_t key, uint32_t value);  // returns the existing value if present
+  private:
+    void grow();
+    std::vector<uint64_t> keys_;
+    std::vector<uint32_t> values_;
+    std::size_t used_ = 0;
+  };
+  ChainIndex chain_ids_;
+  std::vector<SymbolId> pred_order_;   // predicates in first-seen order
+  std::vector<char> pred_seen_;
   std::unordered_map<TermId, int> protections_;
   std::vector<Change> log_;
+  std::vector<uint32_t> saved_;        // links saved by REMOVED changes
   std::size_t present_count_ = 0;
 };
 
