@@ -25,6 +25,12 @@ bool is_name(const NodeRef& n) {
 
 bool is_plain_list(const NodeRef& n) { return n.is_list() && !n.is_dotted(); }
 
+std::string time_text(double t) {
+  std::string s = lang::format_number(t);
+  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
+  return s;
+}
+
 class EventsReader {
 public:
   explicit EventsReader(lang::TermStore& terms) : terms_(terms) {}
@@ -72,7 +78,7 @@ public:
     e.time = time.number();
     if (n.size() < 3) missing(n, "a request, '(fails ...)' or '(change ...)'");
     NodeRef what = n[2];
-    if (n.size() > 3) expected(n[3], "')' closing the event at time " + lang::format_number(e.time));
+    if (n.size() > 3) expected(n[3], "')' closing the event at time " + time_text(e.time));
     if (!is_plain_list(what) || what.size() == 0) expected(what, "a request '(task args...)', '(fails !operator ...)' or '(change ...)'");
     NodeRef head = what[0];
     if (head.is_symbol("fails")) {

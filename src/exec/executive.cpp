@@ -406,12 +406,21 @@ void Executive::replan(double time) {
     Request& cur = requests_[static_cast<uint32_t>(current_)];
     int cur_rank = cur.rank > 0 ? cur.rank : INT_MAX;
     const Request* by = nullptr;
+    // The first emergency that plans from the world as it is takes the robot; one that
+    // does not is reported impossible here (it would run first, from this same world).
     if (options_.policy == Policy::PRIORITY)
-      for (uint32_t r : order)
-        if (requests_[r].preempts && requests_[r].rank < cur_rank) {
+      for (uint32_t r : order) {
+        if (!requests_[r].preempts || requests_[r].rank >= cur_rank) continue;
+        World here = world_;
+        std::string why;
+        if (plan_alone(r, here, why)) {
+          agenda_.clear();
           by = &requests_[r];
           break;
         }
+        mark_impossible(r, time, why);
+      }
+    order.erase(std::remove_if(order.begin(), order.end(), [&](uint32_t r) { return requests_[r].status == RequestStatus::IMPOSSIBLE; }), order.end());
     if (by) {
       ++cur.preemptions;
       add_log(time, LogKind::PREEMPT, static_cast<int>(by->id), text(by->task) + " preempts " + text(cur.task));

@@ -43,6 +43,7 @@ SimResult simulate(const lang::Model& model, const logic::FunctionTable& functio
   eo.policy = options.policy;
   eo.preempt_rank = options.preempt_rank;
   eo.log = options.log;
+  eo.limits = options.limits;
   const Durations* durations = options.durations;
   eo.duration = [&ts, durations](TermId a, double cost) { return action_duration(ts, durations, a, cost); };
   Executive ex(model, functions, table, initial_world, std::move(eo));

@@ -19,6 +19,7 @@ struct SimOptions {
   bool log = true;
   bool record_worlds = false;            // keep the world each action started in
   uint64_t max_actions = 1'000'000;      // a safety stop
+  search::SearchLimits limits{1, 0.0, 200'000, 1'000'000};  // for each planner call
 };
 
 struct ExecutedAction {

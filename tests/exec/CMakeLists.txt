@@ -1,0 +1,6 @@
+# Tests of the executive: the home morning scenario, the events and durations readers,
+# and seeded random event sequences checked with the plan validator.
+chop_add_test(exec_scenario_test scenario_test.cpp)
+chop_add_test(exec_events_test events_test.cpp)
+chop_add_test(exec_random_test random_test.cpp)
+add_dependencies(exec_scenario_test chop_tool)
