@@ -29,6 +29,7 @@ bool load_plugins(const std::vector<std::string>& paths, logic::FunctionTable& t
 
 Command check_command();
 Command plan_command();
+Command validate_command();
 Command run_command();
 
 }  // namespace chop::tool
