@@ -37,6 +37,9 @@ struct PlanOptions {
   double time_limit_seconds = 0;   // 0: none
   uint64_t node_limit = 0;         // 0: none
   uint64_t max_depth = 1'000'000;  // 0: none
+  // Branch and bound for the cheapest plans: the max_plans cheapest distinct plans,
+  // cheapest first (operator costs must be non-negative). With a limit, the best so far.
+  bool optimize_cost = false;
 };
 
 enum class Status { COMPLETE, TIME_LIMIT, NODE_LIMIT, DEPTH_LIMIT };
@@ -64,12 +67,14 @@ struct Plan {
 struct Stats {
   uint64_t nodes = 0, backtracks = 0, satisfier_checks = 0, max_depth = 0;
   double seconds = 0;
+  uint64_t pruned = 0, bound_improvements = 0;  // optimize_cost: branches cut by the bound; plans kept
 };
 
 struct PlanResult {
   Status status = Status::COMPLETE;
   std::vector<Plan> plans;
   Stats stats;
+  bool optimal = false;  // optimize_cost: the plans are proven the cheapest
 };
 
 class Session {

@@ -121,6 +121,7 @@ PlanResult Session::plan(const PlanOptions& options, std::size_t problem) {
   limits.time_limit_seconds = options.time_limit_seconds;
   limits.node_limit = options.node_limit;
   limits.max_depth = options.max_depth;
+  limits.optimize_cost = options.optimize_cost;
   search::Planner planner(impl_->model, impl_->functions);
   search::SearchResult r;
   try {
@@ -136,6 +137,9 @@ PlanResult Session::plan(const PlanOptions& options, std::size_t problem) {
   out.status = static_cast<Status>(static_cast<int>(r.status));
   for (const auto& p : r.plans) out.plans.push_back(api::to_public(impl_->model, p));
   out.stats = {r.stats.nodes, r.stats.backtracks, r.stats.satisfier_checks, r.stats.max_depth, r.stats.seconds};
+  out.stats.pruned = r.stats.pruned;
+  out.stats.bound_improvements = r.stats.bound_improvements;
+  out.optimal = r.optimal;
   return out;
 }
 

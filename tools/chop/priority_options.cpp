@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "priority/optimal_order.h"
 #include "priority/ordering.h"
 #include "priority/table.h"
 #include "priority/timing.h"
@@ -21,6 +22,13 @@ void add_priority_options(CLI::App& app, PriorityOptions& o) {
   app.add_option("--durations", o.durations, "Task durations for the schedule: 'table' (execution times) or 'cost' (the task's action costs)")
       ->check(CLI::IsMember({"table", "cost"}))
       ->default_str("table")
+      ->needs(file);
+  app.add_option("--order", o.order,
+                 "priority: inside each category, shorter table time first; optimal: the order that minimises the category's total "
+                 "waiting, each task timed by its own action costs from the state it starts in (adds SPT and optimal columns to "
+                 "--schedule)")
+      ->check(CLI::IsMember({"priority", "optimal"}))
+      ->default_str("priority")
       ->needs(file);
   app.add_option("--max-orders", o.max_orders, "Orders of the requested tasks to try before giving up when the priority order has no plan")
       ->default_str("1000")
@@ -69,6 +77,29 @@ bool run_priorities(const PriorityOptions& o, const lang::Model& model, search::
     pp.plan.part = p;
     std::vector<priority::Schedule> schedules;
     schedules.push_back(priority::sequential_schedule("priority", tasks, pp.order, &pp.plan, durations));
+    if (o.order == "optimal") {
+      priority::OrderOptions oo;
+      oo.task_search = one;
+      priority::OptimalOrder best = priority::optimal_order(planner, part, tasks, oo);
+      search::SearchResult r;
+      if (best.best.feasible) r = planner.plan_part(part.atoms, priority::ordered_task_list(tasks, best.best.order), one, p);
+      if (r.plans.empty()) {
+        std::fprintf(stderr, "chop: note: no optimal order found (%s); keeping the priority order\n", best.best.message.c_str());
+      } else {
+        std::string w;
+        for (double x : best.best.group_waiting) w += (w.empty() ? "" : ", ") + lang::format_number(x);
+        std::fprintf(stderr, "chop: note: optimal order by %s, %s: waiting per category %s, total %s (%llu orders expanded, %llu tasks timed)\n",
+                     best.method.c_str(), best.proven_optimal ? "proven optimal" : "not proven optimal", w.c_str(),
+                     lang::format_number(best.best.total_waiting).c_str(), static_cast<unsigned long long>(best.stats.nodes),
+                     static_cast<unsigned long long>(best.stats.task_plans));
+        pp.plan = std::move(r.plans.front());
+        pp.plan.part = p;
+        auto spt = priority::spt_order(planner, part, tasks, one);
+        search::SearchResult sr = planner.plan_part(part.atoms, priority::ordered_task_list(tasks, spt.order), one, p);
+        schedules.insert(schedules.begin(), priority::sequential_schedule("optimal", tasks, best.best.order, &pp.plan, durations));
+        schedules.push_back(priority::sequential_schedule("spt", tasks, spt.order, sr.plans.empty() ? nullptr : &sr.plans.front(), durations));
+      }
+    }
     if (o.schedule) {
       auto request = priority::request_order(tasks);
       search::SearchResult r = planner.plan_part(part.atoms, priority::ordered_task_list(tasks, request), one, p);

@@ -17,6 +17,7 @@ struct PriorityOptions {
   bool schedule = false;           // print the schedule table after the plan
   std::string durations = "table"; // table or cost
   std::size_t max_orders = 1000;
+  std::string order = "priority";  // priority, or optimal: least waiting inside each category
 
   bool active() const { return !file.empty(); }
 };
