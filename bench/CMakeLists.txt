@@ -17,3 +17,8 @@ add_executable(optimize_bench optimize_bench.cpp)
 target_link_libraries(optimize_bench PRIVATE chop::chop chop_warnings)
 target_include_directories(optimize_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/optimize)
 target_compile_definitions(optimize_bench PRIVATE CHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The executive: replanning per event and a 10,000-event run (bench/exec_bench.cpp).
+add_executable(exec_bench exec_bench.cpp)
+target_link_libraries(exec_bench PRIVATE chop::chop benchmark::benchmark chop_warnings)
+target_compile_definitions(exec_bench PRIVATE CHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
