@@ -85,6 +85,9 @@ std::vector<Case> discover() {
   return cases;
 }
 
+// Test names show the case, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 std::vector<std::string> plan_args(const Case& c) {
   std::vector<std::string> args{"plan", c.domain.string(), c.problem.string(), "--plans", c.plans};
   if (c.plugin) args.insert(args.end(), {"--plugin", CHOP_TEST_PLUGIN});

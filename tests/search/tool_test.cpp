@@ -32,6 +32,8 @@ struct ExitCase {
   const char* err;  // nullptr: not checked
 };
 
+void PrintTo(const ExitCase& c, std::ostream* os) { *os << c.name; }
+
 class PlanExit : public testing::TestWithParam<ExitCase> {};
 
 TEST_P(PlanExit, ExitCodeAndMessages) {
@@ -69,8 +71,9 @@ TEST(PlanExit, UnknownFunctionNamesTheFunction) {
   Files f = write_case("unknown_function_msg", "(:operator (!a ?x) () () ()) (:method (t) ((assign ?y (call Nope 1))) ((!a ?y)))", "", "(t)");
   RunResult r = run_chop({"plan", f.domain.string(), f.problem.string()}, "unknown_function_msg-run");
   EXPECT_EQ(r.exit_code, 21);
-  EXPECT_EQ(r.err.rfind("chop: error while planning: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find("'Nope'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err,
+            "chop: error while planning: call to unknown function 'Nope' (user functions are registered through the library or loaded with "
+            "--plugin)\n");
 }
 
 TEST(PlanExit, MissingFileIsAnInputError) {
