@@ -16,10 +16,62 @@ Engine::Engine(const lang::Domain& domain, lang::TermStore& terms, const Functio
     if (pred >= has_axioms_.size()) has_axioms_.resize(pred + 1, 0);
     has_axioms_[pred] = list.empty() ? 0 : 1;
   }
+  compute_axiom_deps();
   cells_.reserve(1024);
   trail_.reserve(1024);
   arena_.reserve(1024);
   choicepoints_.reserve(256);
+}
+
+namespace {
+void collect_preds(const Expr& e, std::vector<lang::SymbolId>& preds, bool& opaque) {
+  if (e.kind == ExprKind::ATOM) preds.push_back(e.pred);
+  if (e.kind == ExprKind::VAR_ATOM) opaque = true;
+  for (const auto& c : e.children) collect_preds(c, preds, opaque);
+}
+}  // namespace
+
+// For each axiom predicate, every predicate its axioms read, directly or through other
+// axioms (itself included, since state atoms are tried first).
+void Engine::compute_axiom_deps() {
+  std::size_t n = has_axioms_.size();
+  axiom_deps_.assign(n, {});
+  for (lang::SymbolId a = 0; a < n; ++a) {
+    if (!has_axioms_[a]) continue;
+    std::vector<char> seen(terms_.symbols().size() + 1, 0);
+    std::vector<lang::SymbolId> todo{a}, deps;
+    bool opaque = false;
+    seen[a] = 1;
+    while (!todo.empty() && !opaque) {
+      lang::SymbolId p = todo.back();
+      todo.pop_back();
+      deps.push_back(p);
+      if (p >= n || !has_axioms_[p]) continue;
+      std::vector<lang::SymbolId> preds;
+      for (uint32_t i : domain_.axioms_by_pred.at(p))
+        for (const auto& b : domain_.axioms[i].branches) collect_preds(b.expr, preds, opaque);
+      for (lang::SymbolId q : preds)
+        if (q < seen.size() && !seen[q]) {
+          seen[q] = 1;
+          todo.push_back(q);
+        }
+    }
+    if (!opaque) axiom_deps_[a] = std::move(deps);
+  }
+}
+
+bool Engine::remembered(TermId goal, lang::SymbolId pred, bool* holds) const {
+  if (pred >= axiom_deps_.size() || axiom_deps_[pred].empty()) return false;
+  auto it = negation_cache_.find(goal);
+  if (it == negation_cache_.end()) return false;
+  for (lang::SymbolId p : axiom_deps_[pred])
+    if (state_.changed_at(p) > it->second.time) return false;
+  *holds = it->second.holds;
+  return true;
+}
+
+void Engine::remember(const Choicepoint& cp, bool holds) {
+  negation_cache_[cp.cache_key] = Remembered{holds, cp.cache_time};
 }
 
 void Engine::restore(const Mark& m) {
@@ -220,6 +272,7 @@ uint32_t Engine::step(const Goal& g) {
       choicepoints_.resize(g.aux + 1);
       return g.next;
     case GoalKind::CUT_FAIL:
+      if (choicepoints_[g.aux].cache_key != UINT32_MAX) remember(choicepoints_[g.aux], true);
       choicepoints_.resize(g.aux);
       return backtrack();
     case GoalKind::NOT: {
@@ -239,6 +292,7 @@ uint32_t Engine::step(const Goal& g) {
     case ExprKind::ATOM: {
       int known = ground_check(e.term, g.frame);
       if (known >= 0) return known ? g.next : backtrack();
+      // known == -2 (ground, with axioms) is proved in full: how many ways it holds matters here.
       uint32_t r = prove_atom(e.term, g.frame, g.next);
       return r == kBacktrack ? backtrack() : r;
     }
@@ -260,11 +314,20 @@ uint32_t Engine::step(const Goal& g) {
       return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, g.next);
     }
     case ExprKind::NOT: {
+      TermId cache_key = UINT32_MAX;
       if (e.children[0].kind == ExprKind::ATOM) {
         int known = ground_check(e.children[0].term, g.frame);
         if (known >= 0) return known ? backtrack() : g.next;
+        if (known == -2 && e.children[0].pred < axiom_deps_.size() && !axiom_deps_[e.children[0].pred].empty()) {
+          // Under 'not' only the truth of a ground axiom goal matters: remember it.
+          cache_key = resolve(e.children[0].term, g.frame);
+          bool holds;
+          if (remembered(cache_key, e.children[0].pred, &holds)) return holds ? backtrack() : g.next;
+        }
       }
       uint32_t c = push_cp(CpKind::NOT_ALT, g.next);
+      choicepoints_[c].cache_key = cache_key;
+      choicepoints_[c].cache_time = state_.now();
       uint32_t cf = push_goal(GoalKind::CUT_FAIL, nullptr, 0, c, kDone);
       return push_goal(GoalKind::EXPR, &e.children[0], g.frame, 0, cf);
     }
@@ -311,10 +374,10 @@ TermId Engine::goal_path_value(TermId pattern, uint32_t frame, uint32_t path) {
 
 // A goal atom whose arguments are all ground and whose predicate has no axioms is a
 // plain membership test: at most one state atom can match and nothing gets bound, so
-// it needs no choicepoint. Returns 1 (holds), 0 (does not) or -1 (not such a goal).
+// it needs no choicepoint. Returns 1 (holds), 0 (does not), -1 (not ground) or -2
+// (ground, but axioms may prove it).
 int Engine::ground_check(TermId pattern, uint32_t frame) {
   lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
-  if (pred < has_axioms_.size() && has_axioms_[pred]) return -1;
   TermId first_arg = UINT32_MAX;
   uint32_t f = frame;
   for (TermId l = terms_.tail(pattern);; l = terms_.tail(l)) {
@@ -327,6 +390,7 @@ int Engine::ground_check(TermId pattern, uint32_t frame) {
     l = d.term;
     f = d.frame;
   }
+  if (pred < has_axioms_.size() && has_axioms_[pred]) return -2;
   uint32_t path = first_arg == UINT32_MAX || first_arg >= (1u << 29) ? state::kPredPath : 0;
   ++stats_.atom_checks;
   for (uint32_t slot = state_.first(pred, path, first_arg); slot != state::kNoSlot; slot = state_.next(slot, path))
@@ -436,6 +500,7 @@ uint32_t Engine::backtrack() {
         barriers_.pop_back();
         return kFail;
       case CpKind::NOT_ALT: {
+        if (cp.cache_key != UINT32_MAX) remember(cp, false);
         uint32_t cont = cp.cont;
         choicepoints_.pop_back();
         return cont;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "lang/model.h"
@@ -95,6 +96,8 @@ private:
     uint32_t cursor;         // STATE_ATOM: next slot; AXIOM: next axiom; OR: next member; AXIOM_BRANCH: next branch
     uint32_t axiom;          // AXIOM_BRANCH
     uint32_t axiom_frame;    // AXIOM_BRANCH
+    TermId cache_key = UINT32_MAX;  // NOT_ALT over a ground axiom goal: the goal, to remember its truth
+    uint64_t cache_time = 0;
   };
   static constexpr uint32_t kDone = UINT32_MAX;
   static constexpr uint32_t kFail = UINT32_MAX - 1;
@@ -138,6 +141,17 @@ private:
   };
   std::vector<UnifyPair> unify_todo_;
   std::vector<char> has_axioms_;  // predicate symbol -> some axiom proves it
+  // Truth of ground axiom goals met under 'not', with the state clock when found. Valid
+  // while none of the predicates the axiom depends on (axiom_deps_) changed since.
+  struct Remembered {
+    bool holds;
+    uint64_t time;
+  };
+  std::unordered_map<TermId, Remembered> negation_cache_;
+  std::vector<std::vector<lang::SymbolId>> axiom_deps_;  // axiom predicate -> predicates it reads (empty: do not cache)
+  bool remembered(TermId goal, lang::SymbolId pred, bool* holds) const;
+  void remember(const Choicepoint& cp, bool holds);
+  void compute_axiom_deps();
   std::vector<uint32_t> barriers_;  // choicepoint index of each open solve()
   EngineStats stats_;
 };

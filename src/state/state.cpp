@@ -75,6 +75,7 @@ void State::link_tail(uint32_t s) {
   }
   x.present = true;
   ++present_count_;
+  touch(x.pred);
 }
 
 void State::unlink(uint32_t s) {
@@ -97,6 +98,7 @@ void State::unlink(uint32_t s) {
   }
   x.present = false;
   --present_count_;
+  touch(x.pred);
 }
 
 // Puts a removed slot back between the neighbours it had; valid because undo is LIFO.
@@ -124,6 +126,7 @@ void State::relink(uint32_t s, uint32_t saved) {
   }
   x.present = true;
   ++present_count_;
+  touch(x.pred);
 }
 
 bool State::add(TermId atom) {

@@ -55,6 +55,12 @@ public:
   TermId atom_at(uint32_t slot) const { return slots_[slot].atom; }
 
   std::size_t size() const { return present_count_; }
+
+  // A clock that ticks at every change of atoms, and when each predicate last changed
+  // (undoing counts as a change): results derived from a predicate's atoms at time t
+  // still hold while changed_at(pred) <= t.
+  uint64_t now() const { return clock_; }
+  uint64_t changed_at(SymbolId pred) const { return pred < changed_at_.size() ? changed_at_[pred] : 0; }
   // Every present atom, predicates in first-seen order, each in insertion order.
   std::vector<TermId> atoms() const;
 
@@ -113,6 +119,12 @@ private:
   std::vector<Change> log_;
   std::vector<uint32_t> saved_;        // links saved by REMOVED changes
   std::size_t present_count_ = 0;
+  uint64_t clock_ = 0;
+  std::vector<uint64_t> changed_at_;  // predicate symbol -> clock at its last change
+  void touch(SymbolId pred) {
+    if (pred >= changed_at_.size()) changed_at_.resize(pred + 1, 0);
+    changed_at_[pred] = ++clock_;
+  }
 };
 
 }  // namespace chop::state
