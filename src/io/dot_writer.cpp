@@ -51,12 +51,12 @@ std::string dot_text(const PlanReport& r) {
       const search::TreeNode& n = p.tree.nodes[i];
       std::string label;
       if (n.primitive) {
-        label = n.step < p.steps.size() ? std::to_string(n.step + 1) + ". " + detail::task_text(r, n) + "\ncost " +
+        label = n.step < p.steps.size() ? std::to_string(n.step + 1) + ". " + detail::task_text(r, p, n) + "\ncost " +
                                                detail::cost_text(p.steps[n.step].cost)
-                                         : detail::task_text(r, n);
+                                         : detail::task_text(r, p, n);
         out += ind + node_id(k, i) + " [label=" + quoted(label) + ", fillcolor=\"#fff176\", color=\"#b59f00\"];\n";
       } else {
-        label = detail::task_text(r, n) + "\n" + detail::method_name(r, n) + " / " + detail::branch_name(r, n);
+        label = detail::task_text(r, p, n) + "\n" + detail::method_name(r, n) + " / " + detail::branch_name(r, n);
         out += ind + node_id(k, i) + " [label=" + quoted(label) + ", fillcolor=\"#d1b3ff\", color=\"#6a3fb5\"];\n";
       }
     }

@@ -82,9 +82,15 @@ constexpr std::string_view kScript = R"HTML(</script>
     return e;
   }
   const num = (x) => (Number.isInteger(x) ? String(x) : String(Math.round(x * 1000) / 1000));
-  function countTasks(nodes) {
+  function countTasks(plan) {
+    // Walks the tree from its roots, so a node counts only when it is part of the tree.
     let n = 0;
-    for (const t of nodes) if (!t.primitive) n += 1 + countTasks(t.children); else n += countTasks(t.children);
+    const todo = [...plan.tree.roots];
+    while (todo.length) {
+      const t = plan.tree.nodes[todo.pop()];
+      if (!t.primitive) n += 1;
+      todo.push(...t.children);
+    }
     return n;
   }
   function range(steps) {
@@ -110,7 +116,7 @@ constexpr std::string_view kScript = R"HTML(</script>
     if (!n.children.length) return el("li", { class: "leaf" }, ...parts());
     const sum = el("summary", {}, ...parts());
     const ul = el("ul", {});
-    for (const c of n.children) ul.append(treeNode(c, plan));
+    for (const c of n.children) ul.append(treeNode(plan.tree.nodes[c], plan));
     const d = el("details", { open: "" }, sum, ul);
     return el("li", {}, d);
   }
@@ -160,11 +166,11 @@ constexpr std::string_view kScript = R"HTML(</script>
       tree.append(el("p", { class: "none" }, "No plan was found."));
       return;
     }
-    const tasks = countTasks(plan.tree);
+    const tasks = countTasks(plan);
     $("summary").textContent = plan.steps.length + " actions, " + tasks + " tasks";
     $("cost").textContent = "cost " + num(plan.cost);
     const ul = el("ul", { class: "tree" });
-    for (const n of plan.tree) ul.append(treeNode(n, plan));
+    for (const r of plan.tree.roots) ul.append(treeNode(plan.tree.nodes[r], plan));
     tree.append(ul);
     const ol = el("ol", { id: "steps" });
     for (const s of plan.steps) {

@@ -8,10 +8,12 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json node_json(const PlanReport& r, const search::Plan& p, const std::vector<std::vector<uint32_t>>& below, uint32_t id) {
+json node_json(const PlanReport& r, const search::Plan& p, const std::vector<std::vector<uint32_t>>& below,
+               const std::vector<uint32_t>& parent, uint32_t id) {
   const search::TreeNode& n = p.tree.nodes[id];
   json j;
-  j["task"] = detail::task_text(r, n);
+  j["id"] = id;
+  j["task"] = detail::task_text(r, p, n);
   j["primitive"] = n.primitive;
   if (n.primitive) {
     if (n.step < p.steps.size()) j["step"] = n.step + 1;
@@ -23,10 +25,9 @@ json node_json(const PlanReport& r, const search::Plan& p, const std::vector<std
     j["branch"] = label.empty() ? json(nullptr) : json(label);
     j["branch_index"] = n.branch;
   }
+  j["parent"] = parent[id] == UINT32_MAX ? json(nullptr) : json(parent[id]);
+  j["children"] = n.children;
   j["steps"] = below[id];
-  json children = json::array();
-  for (uint32_t c : n.children) children.push_back(node_json(r, p, below, c));
-  j["children"] = std::move(children);
   return j;
 }
 
@@ -93,9 +94,12 @@ nlohmann::ordered_json plan_json(const PlanReport& r) {
     for (std::size_t i = 0; i < p.steps.size(); ++i) steps.push_back(step_json(r, p.steps[i], i + 1));
     pj["steps"] = std::move(steps);
     auto below = detail::steps_below(p);
-    json tree = json::array();
-    for (uint32_t root : p.tree.roots) tree.push_back(node_json(r, p, below, root));
-    pj["tree"] = std::move(tree);
+    std::vector<uint32_t> parent(p.tree.nodes.size(), UINT32_MAX);
+    for (uint32_t i = 0; i < p.tree.nodes.size(); ++i)
+      for (uint32_t c : p.tree.nodes[i].children) parent[c] = i;
+    json nodes = json::array();
+    for (uint32_t i = 0; i < p.tree.nodes.size(); ++i) nodes.push_back(node_json(r, p, below, parent, i));
+    pj["tree"] = {{"roots", p.tree.roots}, {"nodes", std::move(nodes)}};
     plans.push_back(std::move(pj));
   }
   doc["plans"] = std::move(plans);

@@ -7,7 +7,10 @@
 
 namespace chop::io::detail {
 
-std::string task_text(const PlanReport& r, const search::TreeNode& n) { return lang::term_text(*r.model.terms, n.task); }
+std::string task_text(const PlanReport& r, const search::Plan& p, const search::TreeNode& n) {
+  if (n.primitive && n.step < p.steps.size()) return lang::term_text(*r.model.terms, p.steps[n.step].action);
+  return lang::term_text(*r.model.terms, n.task);
+}
 
 std::string method_name(const PlanReport& r, const search::TreeNode& n) {
   if (n.primitive || n.method >= r.model.domain.methods.size()) return {};

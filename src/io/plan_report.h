@@ -22,8 +22,9 @@ struct PlanReport {
 // Helpers the writers share, so every format names things the same way.
 namespace detail {
 
-// "(send_water person1)", "(!move dock kitchen)".
-std::string task_text(const PlanReport& r, const search::TreeNode& n);
+// "(send_water person1)", "(!move dock kitchen)". A primitive node shows its plan step's
+// action, whose variables are bound; a compound node the task as it was decomposed.
+std::string task_text(const PlanReport& r, const search::Plan& p, const search::TreeNode& n);
 // The method's task name; empty for a primitive node.
 std::string method_name(const PlanReport& r, const search::TreeNode& n);
 // The branch label, or "branch N" (1-based) when the branch is unnamed; empty for a primitive node.

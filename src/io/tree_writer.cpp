@@ -17,12 +17,12 @@ void append_node(std::string& out, const PlanReport& r, const search::Plan& p, u
   }
   if (n.primitive) {
     if (n.step < p.steps.size()) {
-      out += std::to_string(n.step + 1) + ". " + detail::task_text(r, n) + "  cost " + detail::cost_text(p.steps[n.step].cost);
+      out += std::to_string(n.step + 1) + ". " + detail::task_text(r, p, n) + "  cost " + detail::cost_text(p.steps[n.step].cost);
     } else {
-      out += detail::task_text(r, n);
+      out += detail::task_text(r, p, n);
     }
   } else {
-    out += detail::task_text(r, n) + "  [" + detail::method_name(r, n) + " / " + detail::branch_name(r, n) + "]";
+    out += detail::task_text(r, p, n) + "  [" + detail::method_name(r, n) + " / " + detail::branch_name(r, n) + "]";
   }
   out += '\n';
   for (std::size_t i = 0; i < n.children.size(); ++i) append_node(out, r, p, n.children[i], child_indent, i + 1 == n.children.size(), false);
