@@ -3,7 +3,7 @@
 // old place, so enumeration order after a backtrack is exactly what it was before.
 //
 // Besides the per-predicate chain, every atom sits on up to kPaths index chains, one
-// for each argument path that holds a constant: arguments 1 to 3, and the first two
+// for each argument path that holds a constant: arguments 1 to 3, and the first three
 // elements of a list in argument 1 (JSHOP2 domains keep goals as (goal (on a b))).
 // Each chain is itself in insertion order, so enumerating the shortest chain that
 // matches a goal gives the same atoms, in the same order, as scanning the predicate.
@@ -21,7 +21,7 @@ using lang::SymbolId;
 using lang::TermId;
 
 inline constexpr uint32_t kNoSlot = UINT32_MAX;
-inline constexpr uint32_t kPaths = 5;        // arg1, arg2, arg3, arg1[0], arg1[1]
+inline constexpr uint32_t kPaths = 6;        // arg1, arg2, arg3, arg1[0], arg1[1], arg1[2]
 inline constexpr uint32_t kPredPath = kPaths;  // "no index": the predicate's own chain
 
 // The term at an argument path of an atom (pred args...), or UINT32_MAX if absent.
