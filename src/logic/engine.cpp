@@ -424,6 +424,23 @@ uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
   return try_state_atoms(c);
 }
 
+// Membership tests that directly follow a goal, like (not (dont-move ?x)) after
+// (clear ?x), are decided right here for each candidate instead of going round the
+// machine: the same test in the same order, without a choicepoint per candidate.
+// Returns the goal to continue with, or kFail when a test rejects the candidate.
+uint32_t Engine::filter_ahead(uint32_t g) {
+  while (g != kDone && g < arena_.size() && arena_[g].kind == GoalKind::EXPR) {
+    const Expr& e = *arena_[g].expr;
+    bool negated = e.kind == ExprKind::NOT && e.children[0].kind == ExprKind::ATOM;
+    if (!negated && e.kind != ExprKind::ATOM) break;
+    int known = ground_check(negated ? e.children[0].term : e.term, arena_[g].frame);
+    if (known < 0) break;
+    if ((known == 1) == negated) return kFail;
+    g = arena_[g].next;
+  }
+  return g;
+}
+
 uint32_t Engine::try_state_atoms(uint32_t c) {
   Choicepoint& cp = choicepoints_[c];
   uint32_t slot = cp.cursor;
@@ -431,8 +448,11 @@ uint32_t Engine::try_state_atoms(uint32_t c) {
     uint32_t following = state_.next(slot, cp.path);
     ++stats_.atom_checks;
     if (unify_with_ground(cp.pattern, cp.frame, state_.atom_at(slot))) {
-      cp.cursor = following;
-      return cp.cont;
+      uint32_t next = filter_ahead(cp.cont);
+      if (next != kFail) {
+        cp.cursor = following;
+        return next;
+      }
     }
     while (trail_.size() > cp.trail) {
       cells_[trail_.back().cell] = trail_.back().old;

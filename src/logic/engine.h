@@ -120,6 +120,7 @@ private:
   uint32_t try_state_atoms(uint32_t cp_index);
   bool unify_with_ground(TermId pattern, uint32_t frame, TermId atom);
   int ground_check(TermId pattern, uint32_t frame);
+  uint32_t filter_ahead(uint32_t goal);
   TermId goal_path_value(TermId pattern, uint32_t frame, uint32_t path);
   uint32_t try_axioms(uint32_t cp_index);
   uint32_t start_axiom_branch(uint32_t cp_index);

@@ -37,10 +37,7 @@ uint32_t State::make_slot(TermId atom) {
   for (uint32_t p = 0; p < kPaths; ++p) {
     TermId v = term_at_path(terms_, atom, p);
     if (!indexable(terms_, v)) continue;
-    auto fresh = static_cast<uint32_t>(chains_.size());
-    uint32_t id = chain_ids_.insert(chain_key(slot.pred, p, v), fresh);
-    if (id == fresh) chains_.emplace_back();
-    links_[s * kPaths + p].chain = id;
+    links_[s * kPaths + p].chain = chain_id(slot.pred, p, v, true);
   }
   if (atom >= slot_index_.size()) slot_index_.resize(static_cast<std::size_t>(atom) + atom / 2 + 64, kNoSlot);
   slot_index_[atom] = s;
@@ -188,10 +185,33 @@ void State::undo_to(std::size_t mark) {
   }
 }
 
+uint32_t State::first_arg_chain(SymbolId pred, TermId value) const {
+  if (value >= first_arg_head_.size()) return kNoSlot;
+  for (uint32_t e = first_arg_head_[value]; e != kNoSlot; e = first_arg_entries_[e].next)
+    if (first_arg_entries_[e].pred == pred) return first_arg_entries_[e].chain;
+  return kNoSlot;
+}
+
+uint32_t State::chain_id(SymbolId pred, uint32_t path, TermId value, bool create) {
+  auto fresh = static_cast<uint32_t>(chains_.size());
+  if (path == 0) {
+    uint32_t id = first_arg_chain(pred, value);
+    if (id != kNoSlot || !create) return id;
+    if (value >= first_arg_head_.size()) first_arg_head_.resize(static_cast<std::size_t>(value) + value / 2 + 64, kNoSlot);
+    first_arg_entries_.push_back({pred, fresh, first_arg_head_[value]});
+    first_arg_head_[value] = static_cast<uint32_t>(first_arg_entries_.size() - 1);
+    chains_.emplace_back();
+    return fresh;
+  }
+  uint32_t id = chain_ids_.insert(chain_key(pred, path, value), fresh);
+  if (id == fresh) chains_.emplace_back();
+  return id;
+}
+
 const State::Chain* State::find_chain(SymbolId pred, uint32_t path, TermId value) const {
   if (path == kPredPath) return pred < by_pred_.size() ? &by_pred_[pred] : nullptr;
   if (value >= (1u << 29)) return nullptr;
-  uint32_t id = chain_ids_.find(chain_key(pred, path, value));
+  uint32_t id = path == 0 ? first_arg_chain(pred, value) : chain_ids_.find(chain_key(pred, path, value));
   return id == kNoSlot ? nullptr : &chains_[id];
 }
 

@@ -112,7 +112,19 @@ private:
     std::vector<uint32_t> values_;
     std::size_t used_ = 0;
   };
-  ChainIndex chain_ids_;
+  ChainIndex chain_ids_;  // chains of paths 1 and up
+  // Chains of path 0 (the first argument), found from the argument's term id: a short
+  // list per term of (predicate, chain). Small and dense, so the lookups that scans
+  // like (clear ?x) (not (dont-move ?x)) make for every candidate stay in cache.
+  struct FirstArgEntry {
+    SymbolId pred;
+    uint32_t chain;
+    uint32_t next;
+  };
+  std::vector<uint32_t> first_arg_head_;  // term id -> first entry, or kNoSlot
+  std::vector<FirstArgEntry> first_arg_entries_;
+  uint32_t first_arg_chain(SymbolId pred, TermId value) const;
+  uint32_t chain_id(SymbolId pred, uint32_t path, TermId value, bool create);
   std::vector<SymbolId> pred_order_;   // predicates in first-seen order
   std::vector<char> pred_seen_;
   std::unordered_map<TermId, int> protections_;
