@@ -74,6 +74,7 @@ private:
   struct Frame {
     Phase phase = Phase::START;
     uint32_t scope = 0;
+    uint32_t after = kNone;  // the primitive task just done, when scope is the root
     uint32_t cand_begin = 0, cand_end = 0, cand_idx = 0;
     uint32_t task = 0;
     uint32_t alt = 0;       // index into the operators or methods of the task's name
@@ -334,9 +335,10 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
   stack_.clear();
   stack_.push_back(Frame{});
   uint64_t ticks = 0;
-  auto push_child = [&](uint32_t scope) {
+  auto push_child = [&](uint32_t scope, uint32_t after = kNone) {
     Frame child;
     child.scope = scope;
+    child.after = after;
     stack_.push_back(child);
   };
   while (!stack_.empty()) {
@@ -358,7 +360,8 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
           stack_.pop_back();
           break;
         }
-        net_.first_tasks(f.scope, scratch_);
+        if (f.after != kNone) net_.first_tasks_after(f.after, scratch_);
+        else net_.first_tasks(f.scope, scratch_);
         if (scratch_.empty() && f.scope != net_.root()) {
           f.scope = net_.root();
           net_.first_tasks(f.scope, scratch_);
@@ -444,7 +447,7 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
           steps_.push_back(step);
           cost_ += step.cost;
           f.phase = Phase::OP_CHILD_DONE;
-          push_child(net_.root());
+          push_child(net_.root(), f.task);
         } else {
           state_.undo_to(f.state_mark);
           f.phase = Phase::OP_NEXT;

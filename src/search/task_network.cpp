@@ -11,9 +11,9 @@ void TaskNetwork::reset(const lang::TaskTree& tasks, const lang::TermStore& term
   if (tasks.is_atom) {
     lang::TaskTree list;
     list.children.push_back(tasks);
-    build(list, nullptr, next_inst, kNone, terms);
+    build(list, nullptr, next_inst, kNone, terms, true);
   } else {
-    build(tasks, nullptr, next_inst, kNone, terms);
+    build(tasks, nullptr, next_inst, kNone, terms, true);
   }
 }
 
@@ -26,11 +26,13 @@ void TaskNetwork::undo_to(const Mark& m) {
   while (slots_.size() > m.slots) slots_.pop_back();
 }
 
-uint32_t TaskNetwork::build(const lang::TaskTree& t, const std::vector<TermId>* inst, std::size_t& next_inst, uint32_t tree_parent, const lang::TermStore& terms) {
+uint32_t TaskNetwork::build(const lang::TaskTree& t, const std::vector<TermId>* inst, std::size_t& next_inst, uint32_t tree_parent, const lang::TermStore& terms,
+                           bool ordered_path) {
   auto index = static_cast<uint32_t>(nodes_.size());
   nodes_.emplace_back();
   TaskNode& n = nodes_.back();
   n.tree_parent = tree_parent;
+  n.ordered_path = ordered_path;
   if (t.is_atom) {
     n.is_task = true;
     n.task = inst ? (*inst)[next_inst++] : t.task;
@@ -42,7 +44,7 @@ uint32_t TaskNetwork::build(const lang::TaskTree& t, const std::vector<TermId>* 
   n.ordered = t.ordered ? 1 : 0;
   std::vector<uint32_t> children;
   children.reserve(t.children.size());
-  for (const auto& c : t.children) children.push_back(build(c, inst, next_inst, tree_parent, terms));
+  for (const auto& c : t.children) children.push_back(build(c, inst, next_inst, tree_parent, terms, ordered_path && t.ordered));
   link_children(index, children);
   if (nodes_[index].live == 0) nodes_[index].done = 1;
   return index;
@@ -72,7 +74,8 @@ void TaskNetwork::expand(uint32_t node, const lang::TaskTree& tasks, const std::
   std::size_t next_inst = 0;
   std::vector<uint32_t> children;
   children.reserve(tasks.children.size());
-  for (const auto& c : tasks.children) children.push_back(build(c, &instantiated, next_inst, node, *terms_));
+  bool ordered_path = nodes_[node].ordered_path && tasks.ordered;
+  for (const auto& c : tasks.children) children.push_back(build(c, &instantiated, next_inst, node, *terms_, ordered_path));
   TaskNode& n = nodes_[node];
   set(n.expanded, 1);
   set(n.method, method);
@@ -133,6 +136,20 @@ void TaskNetwork::mark_done(uint32_t n) {
     }
     return;
   }
+}
+
+void TaskNetwork::first_tasks_after(uint32_t finished, std::vector<uint32_t>& out) const {
+  if (!nodes_[finished].ordered_path) {
+    first_tasks(root(), out);
+    return;
+  }
+  uint32_t a = nodes_[finished].parent;
+  while (a != kNone && nodes_[a].done) a = nodes_[a].parent;
+  if (a == kNone) {
+    out.clear();
+    return;
+  }
+  first_tasks(a, out);
 }
 
 void TaskNetwork::first_tasks(uint32_t scope, std::vector<uint32_t>& out) const {

@@ -30,6 +30,7 @@ struct TaskNode {
   bool is_task = false;         // created as a task atom (not a list of the task list)
   bool primitive = false;
   bool immediate = false;
+  bool ordered_path = false;    // every list above this node (when it was made) is ordered
   // Changed by the search (each change logged).
   uint32_t ordered = 1;
   uint32_t expanded = 0;        // a task atom that has been decomposed (or, primitive, finished)
@@ -64,6 +65,11 @@ public:
   // The tasks that may be done next inside `scope`, in textual order; the first
   // immediate one, if any, alone.
   void first_tasks(uint32_t scope, std::vector<uint32_t>& out) const;
+  // The same as first_tasks(root()) right after primitive leaf `finished` was done.
+  // When every list above the leaf is ordered, the answer lies under the nearest
+  // unfinished ancestor, so the walk starts there instead of at the root: deep
+  // non-tail recursion then costs O(1) per step instead of O(depth).
+  void first_tasks_after(uint32_t finished, std::vector<uint32_t>& out) const;
 
   // Decomposes leaf `node` into the instantiated task list `tasks` (a list tree
   // whose atoms hold instantiated task terms).
@@ -73,7 +79,8 @@ public:
   void set_step(uint32_t node, uint32_t step) { set(nodes_[node].step, step); }
 
 private:
-  uint32_t build(const lang::TaskTree& t, const std::vector<TermId>* inst, std::size_t& next_inst, uint32_t tree_parent, const lang::TermStore& terms);
+  uint32_t build(const lang::TaskTree& t, const std::vector<TermId>* inst, std::size_t& next_inst, uint32_t tree_parent, const lang::TermStore& terms,
+                 bool ordered_path);
   void link_children(uint32_t list, const std::vector<uint32_t>& children);
   void mark_done(uint32_t node);
   void set(uint32_t& field, uint32_t value) {
