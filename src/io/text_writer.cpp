@@ -4,20 +4,25 @@
 
 namespace chop::io {
 
-std::string jshop2_text(const lang::TermStore& terms, const std::vector<search::Plan>& plans) {
-  std::string out = "\n" + std::to_string(plans.size()) + " plan(s) were found:\n\n";
-  for (std::size_t i = 0; i < plans.size(); ++i) {
-    out += "Plan #" + std::to_string(i + 1) + ":\n";
-    out += "Plan cost: " + lang::format_number(plans[i].cost) + "\n\n";
-    for (const auto& s : plans[i].steps) {
-      lang::append_term(out, terms, s.action);
-      out += '\n';
-    }
-    out += "--------------------\n\n";
+std::string jshop2_header(uint64_t plan_count) { return "\n" + std::to_string(plan_count) + " plan(s) were found:\n\n"; }
+
+std::string jshop2_plan(const lang::TermStore& terms, const search::Plan& plan, uint64_t number) {
+  std::string out = "Plan #" + std::to_string(number) + ":\n";
+  out += "Plan cost: " + lang::format_number(plan.cost) + "\n\n";
+  for (const auto& s : plan.steps) {
+    lang::append_term(out, terms, s.action);
+    out += '\n';
   }
-  if (plans.empty()) out += "\n";
-  else out += "\n";
+  out += "--------------------\n\n";
   return out;
+}
+
+std::string jshop2_footer() { return "\n"; }
+
+std::string jshop2_text(const lang::TermStore& terms, const std::vector<search::Plan>& plans) {
+  std::string out = jshop2_header(plans.size());
+  for (std::size_t i = 0; i < plans.size(); ++i) out += jshop2_plan(terms, plans[i], i + 1);
+  return out + jshop2_footer();
 }
 
 }  // namespace chop::io

@@ -131,6 +131,7 @@ private:
   Clock::time_point start_ = Clock::now();
   bool depth_cut_ = false;
   uint64_t plans_this_part_ = 0;
+  Plan streamed_;  // the last plan found, when plans are not kept
 };
 
 // optimize_cost: the cost a branch must stay below to be worth finishing.
@@ -303,10 +304,15 @@ void Search::instantiate(const lang::TaskTree& t, uint32_t frame, std::vector<Te
 }
 
 void Search::record_plan(uint32_t part) {
+  ++result_.plans_found;
   Plan plan;
   plan.steps = steps_;
   plan.cost = cost_;
   plan.part = part;
+  if (!limits_.keep_plans && !limits_.optimize_cost) {
+    streamed_ = std::move(plan);
+    return;
+  }
   // Decomposition tree: every task node, linked to the compound task that created it.
   std::vector<uint32_t> tree_index(net_.size(), kNone);
   for (uint32_t i = 0; i < net_.size(); ++i) {
@@ -374,7 +380,8 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
         if (scratch_.empty()) {
           record_plan(part);
           ++plans_this_part_;
-          if (on_plan_ && !on_plan_(result_.plans.back())) return false;
+          const Plan& found = limits_.keep_plans ? result_.plans.back() : streamed_;
+          if (on_plan_ && !on_plan_(found)) return false;
           if (wanted != 0 && plans_this_part_ >= wanted) return true;
           stack_.pop_back();
           break;
@@ -569,6 +576,7 @@ SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& lim
     }
     SearchResult r = plan_part(problem.parts[i].atoms, problem.parts[i].tasks, l, i);
     for (auto& p : r.plans) total.plans.push_back(std::move(p));
+    total.plans_found += r.plans_found;
     for (auto& st : r.final_states) total.final_states.push_back(std::move(st));
     total.stats.pruned += r.stats.pruned;
     total.stats.bound_improvements += r.stats.bound_improvements;

@@ -28,6 +28,9 @@ struct SearchLimits {
   // every plan, sorted by cost). Operator costs must be non-negative.
   bool optimize_cost = false;
   bool keep_final_states = false;    // fill SearchResult::final_states
+  // false: each plan (steps only, no tree) goes to Planner::on_plan and is not kept, so
+  // enumerating every plan takes memory for one plan only. Not with optimize_cost.
+  bool keep_plans = true;
 };
 
 enum class SearchStatus {
@@ -51,6 +54,7 @@ struct SearchResult {
   SearchStatus status = SearchStatus::COMPLETE;
   std::vector<Plan> plans;
   SearchStats stats;
+  uint64_t plans_found = 0;  // counts streamed plans too (keep_plans = false)
   // optimize_cost: the plans are proven the cheapest (the search ran to the end, and no
   // branch was cut at the depth limit).
   bool optimal = false;

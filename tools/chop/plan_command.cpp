@@ -1,6 +1,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <memory>
 
@@ -40,6 +41,24 @@ std::string render_plans(const std::string& format, const io::PlanReport& report
   if (format == "dot") return io::dot_text(report);
   if (format == "html") return io::html_page(report);
   return io::jshop2_text(*report.model.terms, report.result.plans);
+}
+
+// Writes through `write` to the file, or to stdout when the name is empty.
+bool write_output(const std::string& path, const std::function<void(std::FILE*)>& write) {
+  if (path.empty()) {
+    write(stdout);
+    return std::fflush(stdout) == 0;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) {
+    std::fprintf(stderr, "chop: error: cannot write '%s'\n", path.c_str());
+    return false;
+  }
+  write(f);
+  bool ok = std::ferror(f) == 0;
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) std::fprintf(stderr, "chop: error: cannot write '%s'\n", path.c_str());
+  return ok;
 }
 
 double peak_memory_mib() {
@@ -105,6 +124,21 @@ Command plan_command() {
     search::Planner planner(model, functions);
     search::SearchResult result;
     PriorityRun by_priority;
+    // Plain text is written as plans are found (to a temporary file, since the header
+    // needs the count), so enumerating every plan takes memory for one plan only.
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> spool(nullptr, std::fclose);
+    if (a->format == "text" && !a->priorities.active() && !limits.optimize_cost) {
+      spool.reset(std::tmpfile());
+      if (spool) {
+        limits.keep_plans = false;
+        auto count = std::make_shared<uint64_t>(0);
+        planner.on_plan = [&spool, &model, count](const search::Plan& p) {
+          std::string body = io::jshop2_plan(*model.terms, p, ++*count);
+          std::fwrite(body.data(), 1, body.size(), spool.get());
+          return true;
+        };
+      }
+    }
     try {
       if (a->priorities.active()) {
         int code = SUCCESS;
@@ -118,17 +152,20 @@ Command plan_command() {
       return PLANNING_ERROR;
     }
     const priority::Schedule* schedule = by_priority.schedules.empty() ? nullptr : &by_priority.schedules.front();  // the schedule of the first plan, when one was asked for
-    std::string text = render_plans(a->format, io::PlanReport{model, result, model.problems.front().name, schedule});
-    if (a->output.empty()) {
-      std::fwrite(text.data(), 1, text.size(), stdout);
-    } else {
-      std::ofstream out(a->output, std::ios::binary);
-      out << text;
-      if (!out) {
-        std::fprintf(stderr, "chop: error: cannot write '%s'\n", a->output.c_str());
-        return INPUT_ERROR;
-      }
-    }
+    if (!write_output(a->output, [&](std::FILE* out) {
+          if (!spool) {
+            std::string text = render_plans(a->format, io::PlanReport{model, result, model.problems.front().name, schedule});
+            std::fwrite(text.data(), 1, text.size(), out);
+            return;
+          }
+          std::string header = io::jshop2_header(result.plans_found), footer = io::jshop2_footer();
+          std::fwrite(header.data(), 1, header.size(), out);
+          std::rewind(spool.get());
+          char buf[1 << 16];
+          for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, spool.get())) > 0;) std::fwrite(buf, 1, n, out);
+          std::fwrite(footer.data(), 1, footer.size(), out);
+        }))
+      return INPUT_ERROR;
     // The schedule table follows the plan on stdout (machine formats carry it in the report).
     if (!(a->output.empty() && (a->format == "json" || a->format == "dot" || a->format == "html")))
       std::fwrite(by_priority.schedule_text.data(), 1, by_priority.schedule_text.size(), stdout);
@@ -151,7 +188,7 @@ Command plan_command() {
         return DEPTH_LIMIT;
       case search::SearchStatus::COMPLETE: break;
     }
-    return result.plans.empty() ? NO_PLAN : SUCCESS;
+    return result.plans.empty() && result.plans_found == 0 ? NO_PLAN : SUCCESS;
   };
   return c;
 }
