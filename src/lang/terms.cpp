@@ -7,34 +7,76 @@
 namespace chop::lang {
 
 SymbolId SymbolTable::intern(std::string_view name) {
-  auto it = ids_.find(std::string(name));
+  auto it = ids_.find(name);
   if (it != ids_.end()) return it->second;
   auto id = static_cast<SymbolId>(names_.size());
   names_.emplace_back(name);
-  ids_.emplace(names_.back(), id);
+  ids_.emplace(std::string_view(names_.back()), id);
   return id;
 }
 
 SymbolId SymbolTable::find(std::string_view name) const {
-  auto it = ids_.find(std::string(name));
+  auto it = ids_.find(name);
   return it == ids_.end() ? UINT32_MAX : it->second;
+}
+
+namespace {
+constexpr TermId kEmpty = UINT32_MAX;
 }
 
 TermStore::TermStore() {
   nodes_.push_back({TermKind::NIL, true, 0, 0, 0.0});
-  index_.emplace(Key{TermKind::NIL, 0, 0, 0}, kNil);
+  index_.assign(1024, kEmpty);
+  index_[hash_of(kNil) & (index_.size() - 1)] = kNil;
+  index_used_ = 1;
+}
+
+uint64_t TermStore::number_bits(double v) {
+  if (v == 0.0) v = 0.0;  // -0.0 and 0.0 are one number
+  uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b, uint64_t bits) {
+  uint64_t h = (static_cast<uint64_t>(a) << 32 | b) * 0x9E3779B97F4A7C15ull;
+  h ^= (bits + static_cast<uint64_t>(kind)) * 0xC2B2AE3D27D4EB4Full;
+  return h ^ (h >> 31);
+}
+
+uint64_t TermStore::hash_of(TermId t) const {
+  const TermNode& n = nodes_[t];
+  return hash_of(n.kind, n.a, n.b, n.kind == TermKind::NUMBER ? number_bits(n.num) : 0);
+}
+
+void TermStore::grow_index() {
+  std::vector<TermId> old = std::move(index_);
+  index_.assign(old.size() * 2, kEmpty);
+  std::size_t mask = index_.size() - 1;
+  for (TermId t : old) {
+    if (t == kEmpty) continue;
+    std::size_t i = hash_of(t) & mask;
+    while (index_[i] != kEmpty) i = (i + 1) & mask;
+    index_[i] = t;
+  }
 }
 
 TermId TermStore::intern(const TermNode& n) {
-  uint64_t bits = 0;
-  if (n.kind == TermKind::NUMBER) {
-    double v = n.num == 0.0 ? 0.0 : n.num;  // -0.0 and 0.0 are one number
-    std::memcpy(&bits, &v, sizeof bits);
+  uint64_t bits = n.kind == TermKind::NUMBER ? number_bits(n.num) : 0;
+  std::size_t mask = index_.size() - 1;
+  for (std::size_t i = hash_of(n.kind, n.a, n.b, bits) & mask;; i = (i + 1) & mask) {
+    TermId t = index_[i];
+    if (t == kEmpty) {
+      TermId id = static_cast<TermId>(nodes_.size());
+      nodes_.push_back(n);
+      if (n.kind == TermKind::NUMBER && n.num == 0.0) nodes_.back().num = 0.0;
+      index_[i] = id;
+      if (++index_used_ * 2 > index_.size()) grow_index();
+      return id;
+    }
+    const TermNode& m = nodes_[t];
+    if (m.kind == n.kind && m.a == n.a && m.b == n.b && (n.kind != TermKind::NUMBER || number_bits(m.num) == bits)) return t;
   }
-  Key key{n.kind, n.a, n.b, bits};
-  auto [it, inserted] = index_.try_emplace(key, static_cast<TermId>(nodes_.size()));
-  if (inserted) nodes_.push_back(n);
-  return it->second;
 }
 
 TermId TermStore::symbol(SymbolId s) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -22,8 +23,8 @@ public:
   std::size_t size() const { return names_.size(); }
 
 private:
-  std::vector<std::string> names_;
-  std::unordered_map<std::string, SymbolId> ids_;
+  std::deque<std::string> names_;  // a deque: the views in ids_ stay valid as it grows
+  std::unordered_map<std::string_view, SymbolId> ids_;
 };
 
 enum class TermKind : uint8_t {
@@ -75,22 +76,17 @@ public:
   std::size_t size() const { return nodes_.size(); }
 
 private:
-  struct Key {
-    TermKind kind;
-    uint32_t a, b;
-    uint64_t bits;
-    bool operator==(const Key& o) const { return kind == o.kind && a == o.a && b == o.b && bits == o.bits; }
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      uint64_t h = (static_cast<uint64_t>(k.a) * 0x9E3779B97F4A7C15ull) ^ (static_cast<uint64_t>(k.b) * 0xC2B2AE3D27D4EB4Full) ^ k.bits ^ static_cast<uint64_t>(k.kind);
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-  };
+  static uint64_t number_bits(double v);
+  static uint64_t hash_of(TermKind kind, uint32_t a, uint32_t b, uint64_t bits);
+  uint64_t hash_of(TermId t) const;
+  void grow_index();
   TermId intern(const TermNode& n);
 
   std::vector<TermNode> nodes_;
-  std::unordered_map<Key, TermId, KeyHash> index_;
+  // Open addressing over term ids (kEmpty marks a free slot); the key of a slot is the
+  // node it points to, so the table costs four bytes a slot.
+  std::vector<TermId> index_;
+  std::size_t index_used_ = 0;
   std::vector<TermId> symbol_terms_;  // symbol id -> its constant term, or 0 when not made yet
   std::vector<TermId> var_terms_;     // variable index -> its term
   SymbolTable symbols_;
