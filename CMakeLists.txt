@@ -15,6 +15,7 @@ option(CHOP_BUILD_BENCH "Build the benchmarks" OFF)
 option(CHOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CHOP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 if(CHOP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
