@@ -190,7 +190,7 @@ bool Search::start_pre(Frame& f, const Precondition& pre, uint32_t nvars) {
   for (uint32_t i = 0; i < f.sol_count; ++i) order[i] = i;
   auto key = [&](uint32_t i) { return solutions_[f.sol_begin + i * nvars + pre.sort_var]; };
   auto number = [&](TermId t) {
-    if (terms_.kind(t) != TermKind::NUMBER) throw PlanningError("':sort-by' variable ?" + std::string("") + " is not bound to a number");
+    if (terms_.kind(t) != TermKind::NUMBER) throw PlanningError("the ':sort-by' variable is bound to something that is not a number (use a comparator to sort other values)");
     return terms_.number_of(t);
   };
   if (pre.order == lang::SortOrder::USER) {
@@ -513,11 +513,11 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
       case Phase::M_EXPAND: {
         uint32_t mi = (*methods_of(net_.node(f.task).name))[f.alt];
         const lang::Method& m = domain_.methods[mi];
-        const lang::TaskTree& tasks = m.branches[f.branch].tasks;
+        const lang::TaskTree& subtasks = m.branches[f.branch].tasks;
         std::vector<TermId> inst;
-        instantiate(tasks, f.frame, inst);
+        instantiate(subtasks, f.frame, inst);
         f.net_mark = net_.mark();
-        net_.expand(f.task, tasks, inst, mi, f.branch);
+        net_.expand(f.task, subtasks, inst, mi, f.branch);
         f.phase = Phase::M_CHILD_DONE;
         push_child(f.task);
         break;
