@@ -1,5 +1,7 @@
 #include "lang/builder.h"
 
+#include <cctype>
+
 #include <unordered_set>
 
 namespace chop::lang {
@@ -61,7 +63,13 @@ private:
   };
 
   // ---- names and terms ----------------------------------------------------------------
-  SymbolId intern(const NodeRef& n) { return terms_.symbols().intern(n.folded()); }
+  SymbolId intern(const NodeRef& n) {
+    // Folds into a reused buffer: no allocation per symbol of a large problem.
+    std::string_view raw = n.text();
+    fold_buffer_.assign(raw.begin(), raw.end());
+    for (char& ch : fold_buffer_) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return terms_.symbols().intern(fold_buffer_);
+  }
 
   uint32_t variable(const NodeRef& n) {
     std::string name = n.folded().substr(1);
@@ -475,6 +483,7 @@ private:
   VarTable* vars_ = nullptr;
   std::string ground_where_ = "here";  // where ground terms are required, for messages
   std::vector<std::string> context_;
+  std::string fold_buffer_;  // reused by intern()
 };
 
 void Builder::domain(const sexpr::Tree& tree) {

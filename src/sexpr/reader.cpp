@@ -242,11 +242,18 @@ Tree read_string(std::string name, std::string text) {
 }
 
 Tree read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) fail(SourcePos{}, "cannot open '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return read_string(path, ss.str());
+  // Read straight into the string the source file keeps: a 50 MB problem is not copied.
+  std::string text;
+  auto size = in.tellg();
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), size);
+    if (!in) fail(SourcePos{}, "cannot read '" + path + "'");
+  }
+  return read_string(path, std::move(text));
 }
 
 }  // namespace chop::sexpr
