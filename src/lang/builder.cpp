@@ -507,6 +507,8 @@ void Builder::domain(const sexpr::Tree& tree) {
 }
 
 void Builder::problem(const sexpr::Tree& tree) {
+  // Most nodes of a problem file become terms: size the store once.
+  terms_.reserve(tree.nodes().size());
   auto items = single_form(tree, "defproblem");
   NodeRef form = tree.forms()[0];
   Problem p;

@@ -6,18 +6,52 @@
 
 namespace chop::lang {
 
+namespace {
+constexpr uint32_t kFree = UINT32_MAX;
+uint64_t name_hash(std::string_view s) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h ^ (h >> 29);
+}
+}  // namespace
+
 SymbolId SymbolTable::intern(std::string_view name) {
-  auto it = ids_.find(name);
-  if (it != ids_.end()) return it->second;
-  auto id = static_cast<SymbolId>(names_.size());
-  names_.emplace_back(name);
-  ids_.emplace(std::string_view(names_.back()), id);
-  return id;
+  if ((names_.size() + 1) * 2 > slots_.size()) grow();
+  std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = name_hash(name) & mask;; i = (i + 1) & mask) {
+    if (slots_[i] == kFree) {
+      auto id = static_cast<SymbolId>(names_.size());
+      names_.emplace_back(name);
+      slots_[i] = id;
+      return id;
+    }
+    if (names_[slots_[i]] == name) return slots_[i];
+  }
 }
 
 SymbolId SymbolTable::find(std::string_view name) const {
-  auto it = ids_.find(name);
-  return it == ids_.end() ? UINT32_MAX : it->second;
+  if (slots_.empty()) return UINT32_MAX;
+  std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = name_hash(name) & mask;; i = (i + 1) & mask) {
+    if (slots_[i] == kFree) return UINT32_MAX;
+    if (names_[slots_[i]] == name) return slots_[i];
+  }
+}
+
+void SymbolTable::grow() {
+  std::size_t size = slots_.empty() ? 256 : slots_.size() * 2;
+  slots_.assign(size, kFree);
+  std::size_t mask = size - 1;
+  for (SymbolId id = 0; id < names_.size(); ++id) {
+    std::size_t i = name_hash(names_[id]) & mask;
+    while (slots_[i] != kFree) i = (i + 1) & mask;
+    slots_[i] = id;
+  }
+}
+
+void TermStore::reserve(std::size_t n) {
+  nodes_.reserve(nodes_.size() + n);
+  while ((index_used_ + n) * 2 > index_.size()) grow_index();
 }
 
 namespace {

@@ -23,8 +23,9 @@ public:
   std::size_t size() const { return names_.size(); }
 
 private:
-  std::deque<std::string> names_;  // a deque: the views in ids_ stay valid as it grows
-  std::unordered_map<std::string_view, SymbolId> ids_;
+  void grow();
+  std::deque<std::string> names_;  // a deque: names keep their address as it grows
+  std::vector<SymbolId> slots_;    // open addressing over symbol ids, keyed by their names
 };
 
 enum class TermKind : uint8_t {
@@ -58,6 +59,9 @@ public:
   TermId var(uint32_t index);
   TermId call(SymbolId function, TermId args);
   TermId list(const std::vector<TermId>& items, TermId tail = kNil);
+  // Makes room for about `n` more terms, so that reading a large problem does not
+  // keep regrowing the store.
+  void reserve(std::size_t n);
 
   const TermNode& node(TermId t) const { return nodes_[t]; }
   TermKind kind(TermId t) const { return nodes_[t].kind; }
