@@ -8,16 +8,9 @@ namespace {
 
 using sexpr::NodeRef;
 
-[[noreturn]] void expected(const NodeRef& at, const std::string& what) { diag::fail(at.pos(), "expected " + what + ", found " + at.describe()); }
-
-// The position of a list's closing parenthesis is not kept; point at the list for a missing part.
-[[noreturn]] void missing(const NodeRef& list, const std::string& what) { diag::fail(list.pos(), "expected " + what + " before ')' closing this list"); }
-
-bool is_name(const NodeRef& n) {
-  if (!n.is_symbol()) return false;
-  std::string_view t = n.text();
-  return !t.empty() && t[0] != '?' && t[0] != ':';
-}
+using sexpr::expected;
+using sexpr::is_name;
+using sexpr::missing;
 
 TaskTime task_time(const NodeRef& n) {
   if (!n.is_list() || n.is_dotted() || n.size() == 0) expected(n, "a task and its execution time '(task time)'");

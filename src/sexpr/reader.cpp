@@ -235,6 +235,16 @@ private:
   std::string_view text_;
 };
 
+void expected(const NodeRef& at, const std::string& what) { fail(at.pos(), "expected " + what + ", found " + at.describe()); }
+
+void missing(const NodeRef& list, const std::string& what) { fail(list.pos(), "expected " + what + " before ')' closing this list"); }
+
+bool is_name(const NodeRef& n) {
+  if (!n.is_symbol()) return false;
+  std::string_view t = n.text();
+  return !t.empty() && t[0] != '?' && t[0] != ':';
+}
+
 Tree read(diag::SourceRef file) { return Reader(std::move(file)).run(); }
 
 Tree read_string(std::string name, std::string text) {

@@ -83,4 +83,12 @@ Tree read_file(const std::string& path);  // throws InputError when the file can
 
 std::string fold_case(std::string_view s);
 
+// Helpers for the small file formats read with this reader (priority tables, events,
+// durations). Both throw diag::InputError at the node.
+[[noreturn]] void expected(const NodeRef& at, const std::string& what);  // "expected X, found Y"
+// The position of a list's closing parenthesis is not kept; this points at the list.
+[[noreturn]] void missing(const NodeRef& list, const std::string& what);
+// A plain name: a symbol that is neither a variable (?x) nor a keyword (:k).
+bool is_name(const NodeRef& n);
+
 }  // namespace chop::sexpr
