@@ -199,17 +199,22 @@ TermId Engine::resolve(TermId t, uint32_t frame) {
       return result;
     }
     case TermKind::CONS: {
-      std::vector<TermId> heads;
+      // The heads go on a shared buffer above `base` (nested lists stack up on it), so
+      // resolving allocates nothing.
+      std::size_t base = resolve_buffer_.size();
       TermId cur = d.term;
       uint32_t f = d.frame;
       while (true) {
         Deref c = deref(cur, f);
         const lang::TermNode cn = terms_.node(c.term);
         if (cn.kind != TermKind::CONS || cn.ground) {
-          TermId tail = resolve(c.term, c.frame);
-          return terms_.list(heads, tail);
+          TermId list = resolve(c.term, c.frame);
+          for (std::size_t i = resolve_buffer_.size(); i-- > base;) list = terms_.cons(resolve_buffer_[i], list);
+          resolve_buffer_.resize(base);
+          return list;
         }
-        heads.push_back(resolve(cn.a, c.frame));
+        TermId head = resolve(cn.a, c.frame);
+        resolve_buffer_.push_back(head);
         cur = cn.b;
         f = c.frame;
       }

@@ -141,6 +141,7 @@ private:
     uint32_t fb;
   };
   std::vector<UnifyPair> unify_todo_;
+  std::vector<TermId> resolve_buffer_;
   std::vector<char> has_axioms_;  // predicate symbol -> some axiom proves it
   // Truth of ground axiom goals met under 'not', with the state clock when found. Valid
   // while none of the predicates the axiom depends on (axiom_deps_) changed since.

@@ -126,6 +126,7 @@ private:
   std::vector<uint32_t> candidates_;  // candidate pool, frames own ranges of it (LIFO)
   std::vector<uint32_t> scratch_;
   std::vector<TermId> solutions_;     // :sort-by satisfier pool (LIFO)
+  std::vector<TermId> instantiated_;  // the task terms of the decomposition being made
   std::vector<PlanStep> steps_;
   double cost_ = 0.0;
   Clock::time_point start_ = Clock::now();
@@ -514,10 +515,10 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
         uint32_t mi = (*methods_of(net_.node(f.task).name))[f.alt];
         const lang::Method& m = domain_.methods[mi];
         const lang::TaskTree& subtasks = m.branches[f.branch].tasks;
-        std::vector<TermId> inst;
-        instantiate(subtasks, f.frame, inst);
+        instantiated_.clear();
+        instantiate(subtasks, f.frame, instantiated_);
         f.net_mark = net_.mark();
-        net_.expand(f.task, subtasks, inst, mi, f.branch);
+        net_.expand(f.task, subtasks, instantiated_, mi, f.branch);
         f.phase = Phase::M_CHILD_DONE;
         push_child(f.task);
         break;

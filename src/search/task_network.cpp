@@ -72,8 +72,8 @@ void TaskNetwork::link_children(uint32_t list, const std::vector<uint32_t>& chil
 
 void TaskNetwork::expand(uint32_t node, const lang::TaskTree& tasks, const std::vector<TermId>& instantiated, uint32_t method, uint32_t branch) {
   std::size_t next_inst = 0;
-  std::vector<uint32_t> children;
-  children.reserve(tasks.children.size());
+  std::vector<uint32_t>& children = expand_children_;
+  children.clear();
   bool ordered_path = nodes_[node].ordered_path && tasks.ordered;
   for (const auto& c : tasks.children) children.push_back(build(c, &instantiated, next_inst, node, *terms_, ordered_path));
   TaskNode& n = nodes_[node];

@@ -92,6 +92,7 @@ private:
   std::deque<uint32_t> slots_;
   std::vector<std::pair<uint32_t*, uint32_t>> log_;
   mutable std::vector<uint32_t> walk_;
+  std::vector<uint32_t> expand_children_;  // scratch of expand(); build() keeps its own
   const lang::TermStore* terms_ = nullptr;
 };
 
