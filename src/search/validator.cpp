@@ -80,6 +80,8 @@ private:
   std::string worst_detail_;
 };
 
+// The effect code below repeats the planner's on purpose: an independent check must not
+// share the code it checks, or a bug there would pass unnoticed.
 TermId Replay::ground_atom(TermId t, uint32_t frame) {
   TermId a = engine_.resolve(t, frame);
   if (terms_.kind(a) != TermKind::CONS || terms_.kind(terms_.head(a)) != TermKind::SYMBOL)
