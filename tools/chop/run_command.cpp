@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "io/run_html.h"
 #include "exec/events.h"
 #include "exec/simulation.h"
 #include "exit_codes.h"
@@ -18,6 +19,7 @@ namespace {
 struct RunArgs {
   std::string domain, problem, priorities, events, durations;
   std::string format = "text";
+  std::string output;
   int preempt_rank = 1;
   std::vector<std::string> plugins;
   CLI::App* app = nullptr;
@@ -107,7 +109,10 @@ Command run_command() {
     a->app->add_option("--priorities", a->priorities, "Priority table '(defpriorities ...)'")->required();
     a->app->add_option("--events", a->events, "Events '(defevents name domain (at time what)...)'")->required();
     a->app->add_option("--durations", a->durations, "Action durations '(defdurations name (!operator time)...)'; others last their cost");
-    a->app->add_option("--format", a->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}))->default_str("text");
+    a->app->add_option("--format", a->format, "Output: text, json, or html (a page with each policy's time axis: arrivals, actions, preemptions, replans)")
+        ->check(CLI::IsMember({"text", "json", "html"}))
+        ->default_str("text");
+    a->app->add_option("-o,--output", a->output, "Write the output to this file instead of standard output");
     a->app->add_option("--preempt-rank", a->preempt_rank, "Categories with this rank or better preempt the running task (0: none)")->default_str("1");
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->footer("Exit codes: 0 every request done, 1 some request impossible (the priority run), 20 input error, 21 planning error.");
@@ -153,7 +158,10 @@ Command run_command() {
       runs.push_back(exec::simulate(model, functions, &table, part.atoms, tasks, events.events, so));
     }
     const lang::TermStore& ts = *model.terms;
-    if (a->format == "json") {
+    std::string page;
+    if (a->format == "html") {
+      page = io::run_html(ts, problem.name + " / " + events.name, runs);
+    } else if (a->format == "json") {
       nlohmann::json j;
       j["events"] = events.name;
       j["log"] = nlohmann::json::array();
@@ -164,8 +172,7 @@ Command run_command() {
         j["actions"].push_back({{"start", x.start}, {"finish", x.finish}, {"action", lang::term_text(ts, x.action)}, {"request", x.request}, {"failed", x.failed}});
       j["schedules"] = nlohmann::json::array();
       for (const auto& r : runs) j["schedules"].push_back(schedule_json(ts, r));
-      std::string s = j.dump(2) + "\n";
-      std::fwrite(s.data(), 1, s.size(), stdout);
+      page = j.dump(2) + "\n";
     } else {
       std::string out = "event log (" + std::string(exec::policy_name(runs[0].policy)) + " policy, events '" + events.name + "'):\n";
       for (const auto& e : runs[0].log) out += lpad(num(e.time), 6) + "  " + pad(exec::log_kind_name(e.kind), 10) + "  " + e.text + "\n";
@@ -180,7 +187,18 @@ Command run_command() {
         out += "  " + pad(exec::policy_name(r.policy), 10) + lpad(std::to_string(t.done), 6) + lpad(std::to_string(t.impossible), 12) + lpad(num(t.total_response), 10) +
                lpad(num(t.mean_response), 8) + lpad(num(t.max_response), 8) + lpad(num(t.makespan), 10) + lpad(std::to_string(r.stats.replans), 9) + "\n";
       }
-      std::fwrite(out.data(), 1, out.size(), stdout);
+      page = std::move(out);
+    }
+    if (a->output.empty()) {
+      std::fwrite(page.data(), 1, page.size(), stdout);
+    } else {
+      std::FILE* f = std::fopen(a->output.c_str(), "wb");
+      bool ok = f && std::fwrite(page.data(), 1, page.size(), f) == page.size();
+      if (f) ok = std::fclose(f) == 0 && ok;
+      if (!ok) {
+        std::fprintf(stderr, "chop: error: cannot write '%s'\n", a->output.c_str());
+        return INPUT_ERROR;
+      }
     }
     return runs[0].schedule.totals.impossible ? NO_PLAN : SUCCESS;
   };
