@@ -204,19 +204,6 @@ constexpr std::string_view kScript = R"HTML(</script>
 </html>
 )HTML";
 
-std::string escaped_text(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string html_page(const PlanReport& r) {
@@ -231,7 +218,7 @@ std::string html_page(const PlanReport& r) {
   }
   std::string out;
   out += kHead;
-  out += escaped_text("chop plan: " + r.model.domain.name + " / " + r.problem);
+  out += detail::html_escape("chop plan: " + r.model.domain.name + " / " + r.problem);
   out += kStyle;
   out += safe;
   out += kScript;

@@ -31,6 +31,8 @@ std::string method_name(const PlanReport& r, const search::TreeNode& n);
 std::string branch_name(const PlanReport& r, const search::TreeNode& n);
 // The branch label, or empty when the branch is unnamed.
 std::string branch_label(const PlanReport& r, const search::TreeNode& n);
+// Text made safe inside HTML elements and attribute values (< > & ").
+std::string html_escape(const std::string& s);
 // Compound task nodes of the tree (requested and intermediate tasks).
 std::size_t task_count(const search::Plan& p);
 // Step numbers (1-based, ascending) of the actions below each node, itself included.

@@ -4,25 +4,12 @@
 
 #include <algorithm>
 
+#include "io/plan_report.h"
 #include "lang/printer.h"
 
 namespace chop::io {
 
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 const char* category_color(int rank) {
   switch (rank) {
@@ -52,13 +39,13 @@ std::string timeline(const lang::TermStore& ts, const exec::SimResult& run) {
     bool preempt = e.kind == exec::LogKind::PREEMPT;
     svg += fmt::format("<line class=\"{}\" x1=\"{:.1f}\" x2=\"{:.1f}\" y1=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"{}\" stroke-dasharray=\"{}\"><title>{} {}: {}</title></line>\n",
                        preempt ? "preempt" : "replan", x_of(e.time), x_of(e.time), top - 8, height - 34, preempt ? "#7a1fa2" : "#9aa5b1",
-                       preempt ? 2 : 1, preempt ? "none" : "3,3", num(e.time), exec::log_kind_name(e.kind), escape(e.text));
+                       preempt ? 2 : 1, preempt ? "none" : "3,3", num(e.time), exec::log_kind_name(e.kind), detail::html_escape(e.text));
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const auto& r = entries[i];
     double y = top + row * static_cast<double>(i);
-    svg += fmt::format("<text x=\"4\" y=\"{:.1f}\" font-size=\"12\">[{}] {}</text>\n", y + 16, escape(r.category.empty() ? "unlisted" : r.category),
-                       escape(lang::term_text(ts, r.task)));
+    svg += fmt::format("<text x=\"4\" y=\"{:.1f}\" font-size=\"12\">[{}] {}</text>\n", y + 16, detail::html_escape(r.category.empty() ? "unlisted" : r.category),
+                       detail::html_escape(lang::term_text(ts, r.task)));
     // Waiting: from arrival to finish (or to the end when not done).
     double stop = r.finish >= 0 ? r.finish : end;
     svg += fmt::format("<rect class=\"waiting\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"4\" fill=\"#d5dbe1\"/>\n", x_of(r.arrival), y + 10,
@@ -67,7 +54,7 @@ std::string timeline(const lang::TermStore& ts, const exec::SimResult& run) {
                        num(r.arrival));
     if (r.status == exec::RequestStatus::IMPOSSIBLE)
       svg += fmt::format("<text class=\"impossible\" x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#b00020\">impossible: {}</text>\n", x_of(r.arrival) + 8,
-                         y + 16, escape(r.reason));
+                         y + 16, detail::html_escape(r.reason));
   }
   for (const auto& x : run.actions) {
     if (x.request >= entries.size()) continue;
@@ -76,7 +63,7 @@ std::string timeline(const lang::TermStore& ts, const exec::SimResult& run) {
     double w = std::max(2.0, x_of(x.finish) - x_of(x.start));
     svg += fmt::format("<rect class=\"action{}\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"14\" fill=\"{}\" stroke=\"{}\"><title>{} {}–{}{}</title></rect>\n",
                        x.failed ? " failed" : "", x_of(x.start), y + 5, w, x.failed ? "#ffffff" : category_color(r.rank), x.failed ? "#b00020" : "#ffffff",
-                       escape(lang::term_text(ts, x.action)), num(x.start), num(x.finish), x.failed ? " (failed)" : "");
+                       detail::html_escape(lang::term_text(ts, x.action)), num(x.start), num(x.finish), x.failed ? " (failed)" : "");
   }
   // Time axis.
   double axis_y = height - 30;
@@ -92,8 +79,8 @@ std::string table(const lang::TermStore& ts, const exec::SimResult& run) {
   std::string out = "<table><tr><th>request</th><th>category</th><th>arrival</th><th>start</th><th>finish</th><th>response</th><th>status</th></tr>\n";
   auto t = [](double v) { return v < 0 ? std::string("–") : num(v); };
   for (const auto& r : run.schedule.entries)
-    out += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", escape(lang::term_text(ts, r.task)),
-                       escape(r.category), t(r.arrival), t(r.start), t(r.finish), t(r.response), escape(exec::status_name(r.status)) + (r.reason.empty() ? "" : ": " + escape(r.reason)));
+    out += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", detail::html_escape(lang::term_text(ts, r.task)),
+                       detail::html_escape(r.category), t(r.arrival), t(r.start), t(r.finish), t(r.response), detail::html_escape(exec::status_name(r.status)) + (r.reason.empty() ? "" : ": " + detail::html_escape(r.reason)));
   const auto& tot = run.schedule.totals;
   out += fmt::format("<tr class=\"total\"><td>total response</td><td></td><td></td><td></td><td></td><td>{}</td><td>{} done, {} impossible</td></tr>\n</table>\n",
                      num(tot.total_response), tot.done, tot.impossible);
@@ -103,12 +90,12 @@ std::string table(const lang::TermStore& ts, const exec::SimResult& run) {
 }  // namespace
 
 std::string run_html(const lang::TermStore& ts, const std::string& title, const std::vector<exec::SimResult>& runs) {
-  std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>chop run — " + escape(title) + "</title>\n<style>\n"
+  std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>chop run — " + detail::html_escape(title) + "</title>\n<style>\n"
                     "body{font-family:sans-serif;margin:0;background:#f5f6f8;color:#222}header{background:#3b2a5c;color:#fff;padding:12px 20px}\n"
                     "section{background:#fff;margin:16px;padding:12px 16px;border:1px solid #dde}table{border-collapse:collapse;font-size:13px}\n"
                     "td,th{border-bottom:1px solid #eee;padding:3px 10px;text-align:left}tr.total td{font-weight:bold}\n"
                     ".legend span{display:inline-block;margin-right:14px;font-size:12px}\n</style></head><body>\n";
-  out += "<header><b>chop run — " + escape(title) + "</b> · " + std::to_string(runs.size()) + " policies under the same events</header>\n";
+  out += "<header><b>chop run — " + detail::html_escape(title) + "</b> · " + std::to_string(runs.size()) + " policies under the same events</header>\n";
   out += "<section class=\"legend\"><span>▼ arrival</span><span style=\"color:#7a1fa2\">│ preemption</span><span style=\"color:#9aa5b1\">┆ replan</span>"
          "<span style=\"color:#d93f3f\">■ emergency</span><span style=\"color:#f08c2a\">■ real-time</span><span style=\"color:#e8c53a\">■ daily</span>"
          "<span>□ failed action</span><span style=\"color:#9aa5b1\">▬ waiting</span></section>\n";
