@@ -91,12 +91,13 @@ uint32_t Engine::alloc_frame(uint32_t n) {
   return base;
 }
 
-Engine::Deref Engine::deref(TermId t, uint32_t f) const {
+[[gnu::always_inline]] inline Engine::Deref Engine::deref(TermId t, uint32_t f) const {
   while (true) {
     const lang::TermNode& n = terms_.node(t);
     if (n.kind != TermKind::VAR || f == kFreeFrame) return {t, f};
     const Binding& b = cells_[f + n.a];
     if (b.term == kUnbound) return {t, f};
+    if (b.frame == kGroundFrame) return {b.term, kGroundFrame};  // no need to read its node
     t = b.term;
     f = b.frame;
   }
@@ -111,7 +112,7 @@ void Engine::set_cell(uint32_t cell, Binding b) {
 }
 
 void Engine::bind(uint32_t frame, uint32_t index, TermId value) {
-  set_cell(frame + index, Binding{value, terms_.ground(value) ? 0u : kFreeFrame});
+  set_cell(frame + index, Binding{value, terms_.ground(value) ? kGroundFrame : kFreeFrame});
 }
 
 bool Engine::unify(TermId a, uint32_t fa, TermId b, uint32_t fb) {
@@ -129,9 +130,9 @@ bool Engine::unify(TermId a, uint32_t fa, TermId b, uint32_t fb) {
     } else if (nx.kind == TermKind::VAR) {
       // A wildcard from the task network matches anything; a variable never binds to one.
       if (x.frame != kFreeFrame && !(ny.kind == TermKind::VAR && y.frame == kFreeFrame))
-        set_cell(cell_of(x), Binding{y.term, ny.ground ? 0u : y.frame});
+        set_cell(cell_of(x), Binding{y.term, ny.ground ? kGroundFrame : y.frame});
     } else if (ny.kind == TermKind::VAR) {
-      if (y.frame != kFreeFrame) set_cell(cell_of(y), Binding{x.term, nx.ground ? 0u : x.frame});
+      if (y.frame != kFreeFrame) set_cell(cell_of(y), Binding{x.term, nx.ground ? kGroundFrame : x.frame});
     } else if (nx.kind == TermKind::CALL || ny.kind == TermKind::CALL) {
       TermId vx = nx.kind == TermKind::CALL ? resolve(x.term, x.frame) : x.term;
       TermId vy = ny.kind == TermKind::CALL ? resolve(y.term, y.frame) : y.term;
@@ -165,7 +166,7 @@ bool Engine::unify_with_ground(TermId p, uint32_t frame, TermId g) {
     if (d.term != ge) {
       const lang::TermNode& dn = terms_.node(d.term);
       if (dn.kind == TermKind::VAR) {
-        if (d.frame != kFreeFrame) set_cell(cell_of(d), Binding{ge, 0});
+        if (d.frame != kFreeFrame) set_cell(cell_of(d), Binding{ge, kGroundFrame});
       } else if (dn.ground) {
         return false;
       } else if (dn.kind == TermKind::CONS) {
@@ -180,6 +181,37 @@ bool Engine::unify_with_ground(TermId p, uint32_t frame, TermId g) {
   Deref d = deref(p, frame);
   if (d.term == g) return true;
   return unify(d.term, d.frame, g, 0);
+}
+
+// unify_with_ground() against the atom in a state slot, reading the arguments the
+// slot keeps inline instead of the atom's list cells.
+bool Engine::match_slot(TermId p, uint32_t frame, uint32_t slot) {
+  int arity = state_.inline_arity(slot);
+  if (arity < 0) return unify_with_ground(p, frame, state_.atom_at(slot));
+  const TermId* args = state_.inline_args(slot);
+  // The predicate is the chain's, so matching starts at the arguments.
+  TermId rest = terms_.tail(p);
+  for (int i = 0; i < arity; ++i) {
+    const lang::TermNode& pn = terms_.node(rest);
+    if (pn.kind != TermKind::CONS) return unify_with_ground(p, frame, state_.atom_at(slot));
+    Deref d = deref(pn.a, frame);
+    if (d.term != args[i]) {
+      const lang::TermNode& dn = terms_.node(d.term);
+      if (dn.kind == TermKind::VAR) {
+        if (d.frame != kFreeFrame) set_cell(cell_of(d), Binding{args[i], kGroundFrame});
+      } else if (d.frame == kGroundFrame || dn.ground) {
+        return false;
+      } else if (dn.kind == TermKind::CONS) {
+        if (!unify_with_ground(d.term, d.frame, args[i])) return false;
+      } else if (!unify(d.term, d.frame, args[i], kGroundFrame)) {
+        return false;
+      }
+    }
+    rest = pn.b;
+  }
+  if (rest == TermStore::kNil) return true;
+  if (terms_.kind(rest) == TermKind::CONS) return false;  // the goal has more arguments
+  return unify_with_ground(p, frame, state_.atom_at(slot));  // a variable for the rest of the list
 }
 
 TermId Engine::resolve(TermId t, uint32_t frame) {
@@ -356,25 +388,25 @@ uint32_t Engine::step(const Goal& g) {
   return backtrack();
 }
 
-// The constant at an argument path of a goal atom under the current bindings, or
-// UINT32_MAX when that path holds no constant (see state::term_at_path).
-TermId Engine::goal_path_value(TermId pattern, uint32_t frame, uint32_t path) {
-  auto nth = [&](Deref list, uint32_t n) -> Deref {
-    while (true) {
+// The constants at the argument paths of a goal atom under the current bindings
+// (UINT32_MAX where a path holds no constant; see state::term_at_path), in one walk.
+void Engine::goal_path_values(TermId pattern, uint32_t frame, TermId (&out)[state::kPaths]) {
+  for (TermId& v : out) v = UINT32_MAX;
+  auto constant = [&](Deref d) { return terms_.ground(d.term) ? d.term : UINT32_MAX; };
+  // Up to `n` elements of a list, dereferenced, into out[at...].
+  auto elements = [&](Deref list, uint32_t at, uint32_t n, Deref* first) {
+    for (uint32_t i = 0; i < n; ++i) {
       list = deref(list.term, list.frame);
-      if (terms_.kind(list.term) != TermKind::CONS) return {UINT32_MAX, 0};
-      if (n-- == 0) return deref(terms_.head(list.term), list.frame);
+      if (terms_.kind(list.term) != TermKind::CONS) return;
+      Deref e = deref(terms_.head(list.term), list.frame);
+      if (i == 0 && first) *first = e;
+      out[at + i] = constant(e);
       list.term = terms_.tail(list.term);
     }
   };
-  Deref args{terms_.tail(pattern), frame};
-  Deref v = path < 3 ? nth(args, path) : Deref{UINT32_MAX, 0};
-  if (path >= 3) {
-    Deref first = nth(args, 0);
-    if (first.term != UINT32_MAX) v = nth(first, path - 3);
-  }
-  if (v.term == UINT32_MAX || !terms_.ground(v.term)) return UINT32_MAX;
-  return v.term;
+  Deref first{UINT32_MAX, 0};
+  elements(Deref{terms_.tail(pattern), frame}, 0, 3, &first);
+  if (first.term != UINT32_MAX) elements(first, 3, 3, nullptr);
 }
 
 // A goal atom whose arguments are all ground and whose predicate has no axioms is a
@@ -382,25 +414,42 @@ TermId Engine::goal_path_value(TermId pattern, uint32_t frame, uint32_t path) {
 // it needs no choicepoint. Returns 1 (holds), 0 (does not), -1 (not ground) or -2
 // (ground, but axioms may prove it).
 int Engine::ground_check(TermId pattern, uint32_t frame) {
+  constexpr uint32_t kInline = state::State::kInlineArgs;
   lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
-  TermId first_arg = UINT32_MAX;
+  TermId args[kInline];
+  uint32_t n = 0;
   uint32_t f = frame;
   for (TermId l = terms_.tail(pattern);; l = terms_.tail(l)) {
     Deref d = deref(l, f);
     if (d.term == TermStore::kNil) break;
     if (terms_.kind(d.term) != TermKind::CONS) return -1;
     Deref a = deref(terms_.head(d.term), d.frame);
-    if (!terms_.ground(a.term)) return -1;
-    if (first_arg == UINT32_MAX) first_arg = a.term;
+    if (a.frame != kGroundFrame && !terms_.ground(a.term)) return -1;
+    if (n < kInline) args[n] = a.term;
+    ++n;
     l = d.term;
     f = d.frame;
   }
-  if (pred < has_axioms_.size() && has_axioms_[pred]) return -2;
-  uint32_t path = first_arg == UINT32_MAX || first_arg >= (1u << 29) ? state::kPredPath : 0;
+  if (has_axioms(pred)) return -2;
   ++stats_.atom_checks;
-  for (uint32_t slot = state_.first(pred, path, first_arg); slot != state::kNoSlot; slot = state_.next(slot, path))
+  // Ground atoms are hash-consed, so a short one is found by its argument ids.
+  if (n <= kInline) return state_.contains(pred, args, n) ? 1 : 0;
+  uint32_t path = args[0] >= (1u << 29) ? state::kPredPath : 0;
+  for (uint32_t slot = state_.first(pred, path, args[0]); slot != state::kNoSlot; slot = state_.next(slot, path))
     if (unify_with_ground(pattern, frame, state_.atom_at(slot))) return 1;
   return 0;
+}
+
+// True when no state atom and no axiom can match a goal atom: its predicate has no
+// axioms and no atom has the goal's first argument (when that is a constant) there.
+bool Engine::surely_absent(TermId pattern, uint32_t frame) {
+  lang::SymbolId pred = terms_.symbol_of(terms_.head(pattern));
+  if (has_axioms(pred)) return false;
+  Deref args = deref(terms_.tail(pattern), frame);
+  if (terms_.kind(args.term) != TermKind::CONS) return false;
+  Deref first = deref(terms_.head(args.term), args.frame);
+  if ((first.frame != kGroundFrame && !terms_.ground(first.term)) || first.term >= (1u << 29)) return state_.chain_size(pred) == 0;
+  return state_.chain_size(pred, 0, first.term) == 0;
 }
 
 uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
@@ -411,8 +460,10 @@ uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
   uint32_t best_path = state::kPredPath;
   TermId best_value = 0;
   uint32_t best_size = state_.chain_size(pred);
+  TermId values[state::kPaths];
+  if (best_size > 0) goal_path_values(pattern, frame, values);
   for (uint32_t p = 0; p < state::kPaths && best_size > 0; ++p) {
-    TermId v = goal_path_value(pattern, frame, p);
+    TermId v = values[p];
     if (v == UINT32_MAX) continue;
     uint32_t n = state_.chain_size(pred, p, v);
     if (n < best_size) {
@@ -439,6 +490,8 @@ uint32_t Engine::filter_ahead(uint32_t g) {
     bool negated = e.kind == ExprKind::NOT && e.children[0].kind == ExprKind::ATOM;
     if (!negated && e.kind != ExprKind::ATOM) break;
     int known = ground_check(negated ? e.children[0].term : e.term, arena_[g].frame);
+    // A goal like (on ?x ?y) with ?x bound and no (on x ...) in the state fails here too.
+    if (known == -1 && !negated && surely_absent(e.term, arena_[g].frame)) return kFail;
     if (known < 0) break;
     if ((known == 1) == negated) return kFail;
     g = arena_[g].next;
@@ -452,10 +505,13 @@ uint32_t Engine::try_state_atoms(uint32_t c) {
   while (slot != state::kNoSlot) {
     uint32_t following = state_.next(slot, cp.path);
     ++stats_.atom_checks;
-    if (unify_with_ground(cp.pattern, cp.frame, state_.atom_at(slot))) {
+    if (match_slot(cp.pattern, cp.frame, slot)) {
       uint32_t next = filter_ahead(cp.cont);
       if (next != kFail) {
         cp.cursor = following;
+        // The last alternative: drop the choicepoint now, so that deterministic goals
+        // leave nothing behind (a long plan would otherwise keep one per step).
+        if (following == state::kNoSlot && !has_axioms(terms_.symbol_of(terms_.head(cp.pattern)))) choicepoints_.pop_back();
         return next;
       }
     }
@@ -472,7 +528,7 @@ uint32_t Engine::try_state_atoms(uint32_t c) {
 
 uint32_t Engine::try_axioms(uint32_t c) {
   lang::SymbolId pred = terms_.symbol_of(terms_.head(choicepoints_[c].pattern));
-  auto it = domain_.axioms_by_pred.find(pred);
+  auto it = has_axioms(pred) ? domain_.axioms_by_pred.find(pred) : domain_.axioms_by_pred.end();
   if (it != domain_.axioms_by_pred.end()) {
     const auto& list = it->second;
     while (choicepoints_[c].cursor < list.size()) {

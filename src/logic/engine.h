@@ -26,6 +26,9 @@ inline constexpr TermId kUnbound = UINT32_MAX;
 // Frame of terms coming from the task network: variables in them are wildcards, so
 // bindings only flow downward (a method never binds its caller's variables).
 inline constexpr uint32_t kFreeFrame = UINT32_MAX;
+// Frame recorded with a binding to a ground term: the value is known to be ground
+// without reading its node.
+inline constexpr uint32_t kGroundFrame = UINT32_MAX - 1;
 
 struct EngineStats {
   uint64_t atom_checks = 0;   // state atoms and axiom heads tried against a goal
@@ -119,9 +122,11 @@ private:
   uint32_t prove_atom(TermId pattern, uint32_t frame, uint32_t cont);
   uint32_t try_state_atoms(uint32_t cp_index);
   bool unify_with_ground(TermId pattern, uint32_t frame, TermId atom);
+  bool match_slot(TermId pattern, uint32_t frame, uint32_t slot);
   int ground_check(TermId pattern, uint32_t frame);
   uint32_t filter_ahead(uint32_t goal);
-  TermId goal_path_value(TermId pattern, uint32_t frame, uint32_t path);
+  void goal_path_values(TermId pattern, uint32_t frame, TermId (&out)[state::kPaths]);
+  bool surely_absent(TermId pattern, uint32_t frame);
   uint32_t try_axioms(uint32_t cp_index);
   uint32_t start_axiom_branch(uint32_t cp_index);
   TermId atom_of_var(const Expr& e, uint32_t frame);
@@ -143,6 +148,7 @@ private:
   std::vector<UnifyPair> unify_todo_;
   std::vector<TermId> resolve_buffer_;
   std::vector<char> has_axioms_;  // predicate symbol -> some axiom proves it
+  bool has_axioms(lang::SymbolId pred) const { return pred < has_axioms_.size() && has_axioms_[pred]; }
   // Truth of ground axiom goals met under 'not', with the state clock when found. Valid
   // while none of the predicates the axiom depends on (axiom_deps_) changed since.
   struct Remembered {

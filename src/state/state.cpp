@@ -1,5 +1,6 @@
 #include "state/state.h"
 
+
 namespace chop::state {
 
 using lang::TermKind;
@@ -32,7 +33,13 @@ uint32_t State::make_slot(TermId atom) {
   Slot slot;
   slot.atom = atom;
   slot.pred = terms_.symbol_of(terms_.head(atom));
+  uint8_t n = 0;
+  TermId rest = terms_.tail(atom);
+  for (; n <= kInlineArgs && terms_.kind(rest) == TermKind::CONS; rest = terms_.tail(rest), ++n)
+    if (n < kInlineArgs) slot.args[n] = terms_.head(rest);
+  if (n <= kInlineArgs && rest == TermStore::kNil) slot.arity = n;
   slots_.push_back(slot);
+  if (slot.pred >= preds_.size()) preds_.resize(slot.pred + 1);
   links_.resize(links_.size() + kPaths);
   for (uint32_t p = 0; p < kPaths; ++p) {
     TermId v = term_at_path(terms_, atom, p);
@@ -41,7 +48,7 @@ uint32_t State::make_slot(TermId atom) {
   }
   if (atom >= slot_index_.size()) slot_index_.resize(static_cast<std::size_t>(atom) + atom / 2 + 64, kNoSlot);
   slot_index_[atom] = s;
-  if (slot.pred >= by_pred_.size()) by_pred_.resize(slot.pred + 1);
+  if (slot.arity != kNotInline) insert_inline(preds_[slot.pred], s);
   if (slot.pred >= pred_seen_.size()) pred_seen_.resize(slot.pred + 1, 0);
   if (!pred_seen_[slot.pred]) {
     pred_seen_[slot.pred] = 1;
@@ -52,7 +59,7 @@ uint32_t State::make_slot(TermId atom) {
 
 void State::link_tail(uint32_t s) {
   Slot& x = slots_[s];
-  Chain& c = by_pred_[x.pred];
+  Chain& c = preds_[x.pred].all;
   x.prev = c.tail;
   x.next = kNoSlot;
   if (c.tail != kNoSlot) slots_[c.tail].next = s;
@@ -77,7 +84,7 @@ void State::link_tail(uint32_t s) {
 
 void State::unlink(uint32_t s) {
   Slot& x = slots_[s];
-  Chain& c = by_pred_[x.pred];
+  Chain& c = preds_[x.pred].all;
   if (x.prev != kNoSlot) slots_[x.prev].next = x.next;
   else c.head = x.next;
   if (x.next != kNoSlot) slots_[x.next].prev = x.prev;
@@ -103,7 +110,7 @@ void State::relink(uint32_t s, uint32_t saved) {
   Slot& x = slots_[s];
   x.prev = saved_[saved];
   x.next = saved_[saved + 1];
-  Chain& c = by_pred_[x.pred];
+  Chain& c = preds_[x.pred].all;
   if (x.prev != kNoSlot) slots_[x.prev].next = s;
   else c.head = s;
   if (x.next != kNoSlot) slots_[x.next].prev = s;
@@ -185,21 +192,13 @@ void State::undo_to(std::size_t mark) {
   }
 }
 
-uint32_t State::first_arg_chain(SymbolId pred, TermId value) const {
-  if (value >= first_arg_head_.size()) return kNoSlot;
-  for (uint32_t e = first_arg_head_[value]; e != kNoSlot; e = first_arg_entries_[e].next)
-    if (first_arg_entries_[e].pred == pred) return first_arg_entries_[e].chain;
-  return kNoSlot;
-}
-
 uint32_t State::chain_id(SymbolId pred, uint32_t path, TermId value, bool create) {
   auto fresh = static_cast<uint32_t>(chains_.size());
   if (path == 0) {
-    uint32_t id = first_arg_chain(pred, value);
+    IdMap& first_arg = preds_[pred].first_arg;
+    uint32_t id = first_arg.find(value);
     if (id != kNoSlot || !create) return id;
-    if (value >= first_arg_head_.size()) first_arg_head_.resize(static_cast<std::size_t>(value) + value / 2 + 64, kNoSlot);
-    first_arg_entries_.push_back({pred, fresh, first_arg_head_[value]});
-    first_arg_head_[value] = static_cast<uint32_t>(first_arg_entries_.size() - 1);
+    first_arg.insert(value, fresh);
     chains_.emplace_back();
     return fresh;
   }
@@ -209,9 +208,10 @@ uint32_t State::chain_id(SymbolId pred, uint32_t path, TermId value, bool create
 }
 
 const State::Chain* State::find_chain(SymbolId pred, uint32_t path, TermId value) const {
-  if (path == kPredPath) return pred < by_pred_.size() ? &by_pred_[pred] : nullptr;
+  if (pred >= preds_.size()) return nullptr;
+  if (path == kPredPath) return &preds_[pred].all;
   if (value >= (1u << 29)) return nullptr;
-  uint32_t id = path == 0 ? first_arg_chain(pred, value) : chain_ids_.find(chain_key(pred, path, value));
+  uint32_t id = path == 0 ? preds_[pred].first_arg.find(value) : chain_ids_.find(chain_key(pred, path, value));
   return id == kNoSlot ? nullptr : &chains_[id];
 }
 
@@ -252,6 +252,80 @@ void State::ChainIndex::grow() {
   used_ = 0;
   for (std::size_t i = 0; i < old_keys.size(); ++i)
     if (old_keys[i] != kEmptyKey) insert(old_keys[i], old_values[i]);
+}
+
+uint32_t State::IdMap::find(uint32_t key) const {
+  if (entries_.empty()) return kNoSlot;
+  std::size_t mask = entries_.size() - 1;
+  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
+    if (entries_[i].first == key) return entries_[i].second;
+    if (entries_[i].first == kNoSlot) return kNoSlot;
+  }
+}
+
+void State::IdMap::insert(uint32_t key, uint32_t value) {
+  if ((used_ + 1) * 2 > entries_.size()) grow();
+  std::size_t mask = entries_.size() - 1;
+  std::size_t i = slot_for(key, mask);
+  while (entries_[i].first != kNoSlot) i = (i + 1) & mask;
+  entries_[i] = {key, value};
+  ++used_;
+}
+
+void State::IdMap::grow() {
+  auto old = std::move(entries_);
+  entries_.assign(old.empty() ? 16 : old.size() * 2, {kNoSlot, kNoSlot});
+  used_ = 0;
+  for (const auto& [key, value] : old)
+    if (key != kNoSlot) insert(key, value);
+}
+
+namespace {
+// A plain loop: n is at most kInlineArgs, too short for a call to memcmp.
+bool same_args(const TermId* a, const TermId* b, uint32_t n) {
+  for (uint32_t i = 0; i < n; ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+}  // namespace
+
+uint64_t State::args_hash(const TermId* args, uint32_t n) {
+  uint64_t h = n;
+  for (uint32_t i = 0; i < n; ++i) h = (h ^ args[i]) * 0x9E3779B97F4A7C15ull;
+  return h ^ (h >> 29);
+}
+
+uint32_t State::find_inline(const PredIndex& p, const TermId* args, uint32_t n) const {
+  if (p.atoms.empty()) return kNoSlot;
+  std::size_t mask = p.atoms.size() - 1;
+  for (std::size_t i = args_hash(args, n) & mask;; i = (i + 1) & mask) {
+    uint32_t s = p.atoms[i];
+    if (s == kNoSlot) return kNoSlot;
+    const Slot& x = slots_[s];
+    if (x.arity == n && same_args(args, x.args, n)) return s;
+  }
+}
+
+void State::insert_inline(PredIndex& p, uint32_t slot) {
+  if ((p.atoms_used + 1) * 2 > p.atoms.size()) {
+    auto old = std::move(p.atoms);
+    p.atoms.assign(old.empty() ? 16 : old.size() * 2, kNoSlot);
+    p.atoms_used = 0;
+    for (uint32_t s : old)
+      if (s != kNoSlot) insert_inline(p, s);
+  }
+  std::size_t mask = p.atoms.size() - 1;
+  const Slot& x = slots_[slot];
+  std::size_t i = args_hash(x.args, x.arity) & mask;
+  while (p.atoms[i] != kNoSlot) i = (i + 1) & mask;
+  p.atoms[i] = slot;
+  ++p.atoms_used;
+}
+
+bool State::contains(SymbolId pred, const TermId* args, uint32_t n) const {
+  if (pred >= preds_.size()) return false;
+  uint32_t s = find_inline(preds_[pred], args, n);
+  return s != kNoSlot && slots_[s].present;
 }
 
 uint32_t State::first(SymbolId pred, uint32_t path, TermId value) const {

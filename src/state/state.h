@@ -54,6 +54,17 @@ public:
   uint32_t chain_size(SymbolId pred, uint32_t path = kPredPath, TermId value = 0) const;
   TermId atom_at(uint32_t slot) const { return slots_[slot].atom; }
 
+  // Atoms of at most kInlineArgs arguments keep them in their slot, so matching a goal
+  // against a candidate needs no walk through the term store.
+  static constexpr uint32_t kInlineArgs = 3;
+  // The number of arguments kept in the slot, or -1 when the atom has more (or a
+  // dotted argument list) and only its term describes it.
+  int inline_arity(uint32_t slot) const { return slots_[slot].arity == kNotInline ? -1 : slots_[slot].arity; }
+  const TermId* inline_args(uint32_t slot) const { return slots_[slot].args; }
+  // Whether the atom (pred args[0..n)) with n <= kInlineArgs ground arguments is in
+  // the state: one hash probe, no chain walk.
+  bool contains(SymbolId pred, const TermId* args, uint32_t n) const;
+
   std::size_t size() const { return present_count_; }
 
   // A clock that ticks at every change of atoms, and when each predicate last changed
@@ -65,11 +76,14 @@ public:
   std::vector<TermId> atoms() const;
 
 private:
+  static constexpr uint8_t kNotInline = 0xff;
   struct Slot {
     TermId atom;
     SymbolId pred;
     uint32_t prev = kNoSlot, next = kNoSlot;
+    uint8_t arity = kNotInline;
     bool present = false;
+    TermId args[kInlineArgs] = {};
   };
   struct Link {
     uint32_t chain = kNoSlot;  // index into chains_, or kNoSlot when the path holds no constant
@@ -99,7 +113,6 @@ private:
   std::vector<Slot> slots_;
   std::vector<Link> links_;            // kPaths per slot
   std::vector<uint32_t> slot_index_;   // atom term id -> slot
-  std::vector<Chain> by_pred_;         // predicate symbol -> chain
   std::vector<Chain> chains_;          // index chains
   // Open-addressing map chain key -> index in chains_ (lookups are on the hot path).
   class ChainIndex {
@@ -113,17 +126,29 @@ private:
     std::size_t used_ = 0;
   };
   ChainIndex chain_ids_;  // chains of paths 1 and up
-  // Chains of path 0 (the first argument), found from the argument's term id: a short
-  // list per term of (predicate, chain). Small and dense, so the lookups that scans
-  // like (clear ?x) (not (dont-move ?x)) make for every candidate stay in cache.
-  struct FirstArgEntry {
-    SymbolId pred;
-    uint32_t chain;
-    uint32_t next;
+  // Open addressing from a 32-bit key to a 32-bit value (kNoSlot: absent).
+  class IdMap {
+  public:
+    uint32_t find(uint32_t key) const;
+    void insert(uint32_t key, uint32_t value);  // key must be absent
+  private:
+    void grow();
+    std::vector<std::pair<uint32_t, uint32_t>> entries_;  // key kNoSlot marks a free entry
+    std::size_t used_ = 0;
   };
-  std::vector<uint32_t> first_arg_head_;  // term id -> first entry, or kNoSlot
-  std::vector<FirstArgEntry> first_arg_entries_;
-  uint32_t first_arg_chain(SymbolId pred, TermId value) const;
+  // Per predicate: its chain, the chains of its first argument, and its inline atoms.
+  // Each predicate's tables are small, so the lookups that scans like (clear ?x)
+  // (not (dont-move ?x)) make for every candidate mostly stay in cache.
+  struct PredIndex {
+    Chain all;
+    IdMap first_arg;             // first argument -> index chain
+    std::vector<uint32_t> atoms;  // open addressing over slots with inline arguments
+    std::size_t atoms_used = 0;
+  };
+  std::vector<PredIndex> preds_;  // predicate symbol -> its index
+  static uint64_t args_hash(const TermId* args, uint32_t n);
+  uint32_t find_inline(const PredIndex& p, const TermId* args, uint32_t n) const;
+  void insert_inline(PredIndex& p, uint32_t slot);
   uint32_t chain_id(SymbolId pred, uint32_t path, TermId value, bool create);
   std::vector<SymbolId> pred_order_;   // predicates in first-seen order
   std::vector<char> pred_seen_;
