@@ -79,9 +79,11 @@ void Engine::restore(const Mark& m) {
     cells_[trail_.back().cell] = trail_.back().old;
     trail_.pop_back();
   }
-  cells_.resize(m.cells);
-  arena_.resize(m.arena);
-  choicepoints_.resize(m.choicepoints);
+  // Only ever shrinks: a finished solve may already have dropped goals and
+  // choicepoints above a mark taken before it.
+  if (cells_.size() > m.cells) cells_.resize(m.cells);
+  if (arena_.size() > m.arena) arena_.resize(m.arena);
+  if (choicepoints_.size() > m.choicepoints) choicepoints_.resize(m.choicepoints);
   while (!barriers_.empty() && barriers_.back() >= m.choicepoints) barriers_.pop_back();
 }
 
@@ -269,9 +271,9 @@ uint32_t Engine::push_goal(GoalKind k, const Expr* e, uint32_t frame, uint32_t a
 uint32_t Engine::push_cp(CpKind k, uint32_t cont) {
   Choicepoint cp;
   cp.kind = k;
-  cp.trail = trail_.size();
-  cp.cells = cells_.size();
-  cp.arena = arena_.size();
+  cp.trail = height(trail_);
+  cp.cells = height(cells_);
+  cp.arena = height(arena_);
   cp.cont = cont;
   choicepoints_.push_back(cp);
   return static_cast<uint32_t>(choicepoints_.size() - 1);
@@ -281,15 +283,19 @@ bool Engine::solve(const Expr& e, uint32_t frame, bool first_only) {
   uint32_t b = push_cp(CpKind::BARRIER, kDone);
   barriers_.push_back(b);
   uint32_t k = first_only ? push_goal(GoalKind::CUT_TO, nullptr, 0, b, kDone) : kDone;
-  uint32_t r = run(push_goal(GoalKind::EXPR, &e, frame, 0, k));
-  if (r == kDone) ++stats_.solutions;
-  return r == kDone;
+  return found(run(push_goal(GoalKind::EXPR, &e, frame, 0, k)));
 }
 
-bool Engine::next() {
-  uint32_t r = run(backtrack());
-  if (r == kDone) ++stats_.solutions;
-  return r == kDone;
+bool Engine::next() { return found(run(backtrack())); }
+
+bool Engine::found(uint32_t r) {
+  if (r != kDone) return false;
+  ++stats_.solutions;
+  // With no choicepoint left above the solve's barrier, no goal of it can be resumed:
+  // its continuations are dropped, so deterministic solves leave no goals behind.
+  uint32_t b = barriers_.back();
+  if (choicepoints_.size() == b + 1) arena_.resize(choicepoints_[b].arena);
+  return true;
 }
 
 uint32_t Engine::run(uint32_t g) {

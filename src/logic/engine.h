@@ -39,10 +39,11 @@ class Engine {
 public:
   Engine(const lang::Domain& domain, lang::TermStore& terms, const FunctionTable& functions, state::State& state);
 
+  // Stack heights; 32 bits each, since the search keeps two marks per frame.
   struct Mark {
-    std::size_t trail, cells, arena, choicepoints;
+    uint32_t trail, cells, arena, choicepoints;
   };
-  Mark mark() const { return {trail_.size(), cells_.size(), arena_.size(), choicepoints_.size()}; }
+  Mark mark() const { return {height(trail_), height(cells_), height(arena_), height(choicepoints_)}; }
   void restore(const Mark& m);
 
   // A fresh frame of `n` unbound variables; returns its base.
@@ -91,7 +92,7 @@ private:
     CpKind kind;
     bool disabled = false;
     uint8_t path = 0;        // STATE_ATOM: the state chain being enumerated
-    std::size_t trail, cells, arena;
+    uint32_t trail, cells, arena;
     uint32_t cont;           // goal to continue with after this alternative
     const Expr* expr;        // the goal (atom, or, imply)
     TermId pattern;          // STATE_ATOM/AXIOM: the atom being proved
@@ -102,6 +103,8 @@ private:
     TermId cache_key = UINT32_MAX;  // NOT_ALT over a ground axiom goal: the goal, to remember its truth
     uint64_t cache_time = 0;
   };
+  template <typename V>
+  static uint32_t height(const V& v) { return static_cast<uint32_t>(v.size()); }
   static constexpr uint32_t kDone = UINT32_MAX;
   static constexpr uint32_t kFail = UINT32_MAX - 1;
 
@@ -117,6 +120,7 @@ private:
   uint32_t push_goal(GoalKind k, const Expr* e, uint32_t frame, uint32_t aux, uint32_t next);
   uint32_t push_cp(CpKind k, uint32_t cont);
   uint32_t run(uint32_t goal);  // returns kDone on a solution, kFail when the barrier is reached
+  bool found(uint32_t run_result);
   uint32_t step(const Goal& g);
   uint32_t backtrack();
   uint32_t prove_atom(TermId pattern, uint32_t frame, uint32_t cont);
@@ -135,10 +139,10 @@ private:
   lang::TermStore& terms_;
   const FunctionTable& functions_;
   state::State& state_;
-  std::vector<Binding> cells_;
-  std::vector<TrailEntry> trail_;
-  std::vector<Goal> arena_;
-  std::vector<Choicepoint> choicepoints_;
+  state::BigVector<Binding> cells_;
+  state::BigVector<TrailEntry> trail_;
+  state::BigVector<Goal> arena_;
+  state::BigVector<Choicepoint> choicepoints_;
   struct UnifyPair {
     TermId a;
     uint32_t fa;

@@ -82,7 +82,7 @@ private:
     bool found = false;
     uint32_t frame = 0;     // engine frame of the operator or method
     logic::Engine::Mark head_mark{}, pre_mark{};
-    std::size_t state_mark = 0;
+    uint32_t state_mark = 0;
     TaskNetwork::Mark net_mark{};
     const Precondition* pre = nullptr;
     uint32_t nvars = 0;
@@ -122,7 +122,7 @@ private:
   SearchResult& result_;
   const std::function<bool(const Plan&)>& on_plan_;
   TaskNetwork net_;
-  std::vector<Frame> stack_;
+  state::BigVector<Frame> stack_;
   std::vector<uint32_t> candidates_;  // candidate pool, frames own ranges of it (LIFO)
   std::vector<uint32_t> scratch_;
   std::vector<TermId> solutions_;     // :sort-by satisfier pool (LIFO)
@@ -437,7 +437,7 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
       }
       case Phase::OP_APPLY: {
         const lang::Operator& op = domain_.operators[(*operators_of(net_.node(f.task).name))[f.alt]];
-        f.state_mark = state_.mark();
+        f.state_mark = static_cast<uint32_t>(state_.mark());
         if (apply(op, f.frame)) {
           PlanStep step;
           step.action = engine_.resolve(op.head, f.frame);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lang/model.h"
+#include "state/big_vector.h"
 
 namespace chop::search {
 
@@ -48,13 +49,13 @@ struct TaskNode {
 class TaskNetwork {
 public:
   struct Mark {
-    std::size_t log, nodes, slots;
+    uint32_t log, nodes, slots;  // 32 bits: the search keeps a mark per frame
   };
 
   // Builds the network of a problem's task list (root is node 0).
   void reset(const lang::TaskTree& tasks, const lang::TermStore& terms);
 
-  Mark mark() const { return {log_.size(), nodes_.size(), slots_.size()}; }
+  Mark mark() const { return {static_cast<uint32_t>(log_.size()), static_cast<uint32_t>(nodes_.size()), static_cast<uint32_t>(slots_.size())}; }
   void undo_to(const Mark& m);
 
   uint32_t root() const { return 0; }
@@ -90,7 +91,7 @@ private:
 
   std::deque<TaskNode> nodes_;  // deque: fields keep their address while nodes are added
   std::deque<uint32_t> slots_;
-  std::vector<std::pair<uint32_t*, uint32_t>> log_;
+  state::BigVector<std::pair<uint32_t*, uint32_t>> log_;
   mutable std::vector<uint32_t> walk_;
   std::vector<uint32_t> expand_children_;  // scratch of expand(); build() keeps its own
   const lang::TermStore* terms_ = nullptr;

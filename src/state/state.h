@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lang/terms.h"
+#include "state/big_vector.h"
 
 namespace chop::state {
 
@@ -110,10 +111,10 @@ private:
   void relink(uint32_t s, uint32_t saved);
 
   const lang::TermStore& terms_;
-  std::vector<Slot> slots_;
-  std::vector<Link> links_;            // kPaths per slot
-  std::vector<uint32_t> slot_index_;   // atom term id -> slot
-  std::vector<Chain> chains_;          // index chains
+  BigVector<Slot> slots_;
+  BigVector<Link> links_;              // kPaths per slot
+  BigVector<uint32_t> slot_index_;     // atom term id -> slot
+  BigVector<Chain> chains_;            // index chains
   // Open-addressing map chain key -> index in chains_ (lookups are on the hot path).
   class ChainIndex {
   public:
@@ -153,8 +154,8 @@ private:
   std::vector<SymbolId> pred_order_;   // predicates in first-seen order
   std::vector<char> pred_seen_;
   std::unordered_map<TermId, int> protections_;
-  std::vector<Change> log_;
-  std::vector<uint32_t> saved_;        // links saved by REMOVED changes
+  BigVector<Change> log_;
+  BigVector<uint32_t> saved_;        // links saved by REMOVED changes
   std::size_t present_count_ = 0;
   uint64_t clock_ = 0;
   std::vector<uint64_t> changed_at_;  // predicate symbol -> clock at its last change
