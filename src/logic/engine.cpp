@@ -185,6 +185,88 @@ bool Engine::unify_with_ground(TermId p, uint32_t frame, TermId g) {
   return unify(d.term, d.frame, g, 0);
 }
 
+uint32_t Engine::flat_code(TermId pattern) {
+  // Patterns come from the domain and have small ids; a variable used as an atom can
+  // stand for any state atom, and those are not worth a table entry each.
+  constexpr TermId kCacheBelow = 1u << 22;
+  if (pattern >= kCacheBelow) return kNotFlat;
+  if (pattern < flat_index_.size() && flat_index_[pattern] != 0) return flat_index_[pattern];
+  if (pattern >= flat_index_.size()) flat_index_.resize(static_cast<std::size_t>(pattern) + 64, 0);
+  FlatPattern fp{};
+  fp.pred = terms_.symbol_of(terms_.head(pattern));
+  fp.axioms = has_axioms(fp.pred);
+  TermId rest = terms_.tail(pattern);
+  bool ok = true;
+  for (; ok && terms_.kind(rest) == TermKind::CONS; rest = terms_.tail(rest)) {
+    TermId arg = terms_.head(rest);
+    if (fp.arity == state::State::kInlineArgs) ok = false;
+    else if (terms_.kind(arg) == TermKind::VAR) fp.args[fp.arity++] = {terms_.node(arg).a, true};
+    else if (terms_.ground(arg)) fp.args[fp.arity++] = {arg, false};
+    else ok = false;
+  }
+  if (!ok || rest != TermStore::kNil) return flat_index_[pattern] = kNotFlat;
+  flat_patterns_.push_back(fp);
+  return flat_index_[pattern] = static_cast<uint32_t>(flat_patterns_.size());
+}
+
+namespace {
+// The ground value of a flat argument in `frame`, or kUnbound when it has none.
+template <typename Cells, typename DerefFn, typename GroundFn>
+inline TermId flat_value(const Cells& cells, uint32_t value, bool var, uint32_t frame, DerefFn deref, GroundFn ground) {
+  if (!var) return value;
+  if (frame == kFreeFrame) return kUnbound;  // a wildcard of the task network
+  const auto& b = cells[frame + value];
+  if (b.term == kUnbound || b.frame == kGroundFrame) return b.term;
+  auto d = deref(b.term, b.frame);
+  return ground(d.term) ? d.term : kUnbound;
+}
+}  // namespace
+
+// ground_check() for a flat goal.
+int Engine::flat_ground_check(const FlatPattern& fp, uint32_t frame) {
+  TermId values[state::State::kInlineArgs];
+  for (uint32_t i = 0; i < fp.arity; ++i) {
+    values[i] = flat_value(cells_, fp.args[i].value, fp.args[i].var, frame, [&](TermId t, uint32_t f) { return deref(t, f); },
+                           [&](TermId t) { return terms_.ground(t); });
+    if (values[i] == kUnbound) return -1;
+  }
+  if (fp.axioms) return -2;
+  ++stats_.atom_checks;
+  return state_.contains(fp.pred, values, fp.arity) ? 1 : 0;
+}
+
+// surely_absent() for a flat goal.
+bool Engine::flat_absent(const FlatPattern& fp, uint32_t frame) {
+  if (fp.axioms) return false;
+  TermId first = fp.arity == 0 ? kUnbound
+                               : flat_value(cells_, fp.args[0].value, fp.args[0].var, frame, [&](TermId t, uint32_t f) { return deref(t, f); },
+                                            [&](TermId t) { return terms_.ground(t); });
+  if (first == kUnbound || first >= (1u << 29)) return state_.chain_size(fp.pred) == 0;
+  return state_.chain_size(fp.pred, 0, first) == 0;
+}
+
+// match_slot() for a flat goal against a slot with inline arguments.
+bool Engine::flat_match(const FlatPattern& fp, uint32_t frame, uint32_t slot) {
+  if (static_cast<int>(fp.arity) != state_.inline_arity(slot)) return false;
+  const TermId* args = state_.inline_args(slot);
+  for (uint32_t i = 0; i < fp.arity; ++i) {
+    const FlatArg& a = fp.args[i];
+    if (!a.var) {
+      if (a.value != args[i]) return false;
+      continue;
+    }
+    if (frame == kFreeFrame) continue;
+    const Binding& b = cells_[frame + a.value];
+    if (b.term == kUnbound) set_cell(frame + a.value, Binding{args[i], kGroundFrame});
+    else if (b.frame == kGroundFrame) {
+      if (b.term != args[i]) return false;
+    } else if (!unify(b.term, b.frame, args[i], kGroundFrame)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // unify_with_ground() against the atom in a state slot, reading the arguments the
 // slot keeps inline instead of the atom's list cells.
 bool Engine::match_slot(TermId p, uint32_t frame, uint32_t slot) {
@@ -478,9 +560,11 @@ uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
       best_value = v;
     }
   }
+  uint32_t flat = flat_code(pattern);
   Choicepoint& cp = choicepoints_[c];
   cp.pattern = pattern;
   cp.frame = frame;
+  cp.flat = flat;
   cp.path = static_cast<uint8_t>(best_path);
   cp.cursor = best_size == 0 ? state::kNoSlot : state_.first(pred, best_path, best_value);
   return try_state_atoms(c);
@@ -492,12 +576,16 @@ uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
 // Returns the goal to continue with, or kFail when a test rejects the candidate.
 uint32_t Engine::filter_ahead(uint32_t g) {
   while (g != kDone && g < arena_.size() && arena_[g].kind == GoalKind::EXPR) {
-    const Expr& e = *arena_[g].expr;
+    Goal& goal = arena_[g];
+    const Expr& e = *goal.expr;
     bool negated = e.kind == ExprKind::NOT && e.children[0].kind == ExprKind::ATOM;
     if (!negated && e.kind != ExprKind::ATOM) break;
-    int known = ground_check(negated ? e.children[0].term : e.term, arena_[g].frame);
+    TermId pattern = negated ? e.children[0].term : e.term;
+    if (goal.aux == 0) goal.aux = flat_code(pattern);
+    const FlatPattern* fp = goal.aux == kNotFlat ? nullptr : &flat_patterns_[goal.aux - 1];
+    int known = fp ? flat_ground_check(*fp, goal.frame) : ground_check(pattern, goal.frame);
     // A goal like (on ?x ?y) with ?x bound and no (on x ...) in the state fails here too.
-    if (known == -1 && !negated && surely_absent(e.term, arena_[g].frame)) return kFail;
+    if (known == -1 && !negated && (fp ? flat_absent(*fp, goal.frame) : surely_absent(pattern, goal.frame))) return kFail;
     if (known < 0) break;
     if ((known == 1) == negated) return kFail;
     g = arena_[g].next;
@@ -510,8 +598,13 @@ uint32_t Engine::try_state_atoms(uint32_t c) {
   uint32_t slot = cp.cursor;
   while (slot != state::kNoSlot) {
     uint32_t following = state_.next(slot, cp.path);
+    // Chains are linked lists through slots spread over memory: ask for the next
+    // slot now, so that fetching it overlaps with testing this one.
+    state_.prefetch(following);
     ++stats_.atom_checks;
-    if (match_slot(cp.pattern, cp.frame, slot)) {
+    bool matched = cp.flat != kNotFlat && state_.inline_arity(slot) >= 0 ? flat_match(flat_patterns_[cp.flat - 1], cp.frame, slot)
+                                                                        : match_slot(cp.pattern, cp.frame, slot);
+    if (matched) {
       uint32_t next = filter_ahead(cp.cont);
       if (next != kFail) {
         cp.cursor = following;

@@ -84,7 +84,7 @@ private:
     GoalKind kind;
     const Expr* expr;
     uint32_t frame;
-    uint32_t aux;   // SOFTCUT/CUT_FAIL/CUT_TO: choicepoint index
+    uint32_t aux;   // SOFTCUT/CUT_FAIL/CUT_TO: choicepoint index; EXPR: flat code of its atom (0: not known yet)
     uint32_t next;  // continuation; kDone ends it
   };
   enum class CpKind : uint8_t { BARRIER, STATE_ATOM, AXIOM, AXIOM_BRANCH, OR, NOT_ALT };
@@ -100,6 +100,7 @@ private:
     uint32_t cursor;         // STATE_ATOM: next slot; AXIOM: next axiom; OR: next member; AXIOM_BRANCH: next branch
     uint32_t axiom;          // AXIOM_BRANCH
     uint32_t axiom_frame;    // AXIOM_BRANCH
+    uint32_t flat = kNotFlat;  // STATE_ATOM: flat code of the pattern
     TermId cache_key = UINT32_MAX;  // NOT_ALT over a ground axiom goal: the goal, to remember its truth
     uint64_t cache_time = 0;
   };
@@ -127,6 +128,26 @@ private:
   uint32_t try_state_atoms(uint32_t cp_index);
   bool unify_with_ground(TermId pattern, uint32_t frame, TermId atom);
   bool match_slot(TermId pattern, uint32_t frame, uint32_t slot);
+  // A goal atom of at most kInlineArgs arguments, each a constant or a variable,
+  // decoded once per goal: the tests made for every candidate of a scan then read
+  // bindings directly instead of walking the pattern's list cells.
+  struct FlatArg {
+    uint32_t value;  // the constant's term id, or the variable's index
+    bool var;
+  };
+  struct FlatPattern {
+    lang::SymbolId pred;
+    uint32_t arity;
+    bool axioms;
+    FlatArg args[state::State::kInlineArgs];
+  };
+  static constexpr uint32_t kNotFlat = UINT32_MAX;
+  uint32_t flat_code(TermId pattern);  // 1 + index in flat_patterns_, or kNotFlat
+  int flat_ground_check(const FlatPattern& fp, uint32_t frame);
+  bool flat_match(const FlatPattern& fp, uint32_t frame, uint32_t slot);
+  bool flat_absent(const FlatPattern& fp, uint32_t frame);
+  std::vector<uint32_t> flat_index_;  // pattern term id -> flat code, 0 not decoded yet
+  std::vector<FlatPattern> flat_patterns_;
   int ground_check(TermId pattern, uint32_t frame);
   uint32_t filter_ahead(uint32_t goal);
   void goal_path_values(TermId pattern, uint32_t frame, TermId (&out)[state::kPaths]);

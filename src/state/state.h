@@ -54,6 +54,9 @@ public:
   }
   uint32_t chain_size(SymbolId pred, uint32_t path = kPredPath, TermId value = 0) const;
   TermId atom_at(uint32_t slot) const { return slots_[slot].atom; }
+  void prefetch(uint32_t slot) const {
+    if (slot != kNoSlot) __builtin_prefetch(&slots_[slot]);
+  }
 
   // Atoms of at most kInlineArgs arguments keep them in their slot, so matching a goal
   // against a candidate needs no walk through the term store.
