@@ -9,7 +9,7 @@ void append_term(std::string& out, const TermStore& ts, TermId t) {
   switch (n.kind) {
     case TermKind::NIL: out += "NIL"; return;
     case TermKind::SYMBOL: out += ts.symbols().name(n.a); return;
-    case TermKind::NUMBER: out += format_number(n.num); return;
+    case TermKind::NUMBER: out += format_number(ts.number_of(t)); return;
     case TermKind::VAR: out += "VAR" + std::to_string(n.a); return;
     case TermKind::CALL:
       out += "(call ";
@@ -64,7 +64,7 @@ public:
     switch (n.kind) {
       case TermKind::NIL: out += "nil"; return;
       case TermKind::SYMBOL: out += ts_.symbols().name(n.a); return;
-      case TermKind::NUMBER: number(out, n.num); return;
+      case TermKind::NUMBER: number(out, ts_.number_of(t)); return;
       case TermKind::VAR: var(out, n.a); return;
       case TermKind::CALL:
         out += "(call ";

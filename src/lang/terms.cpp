@@ -1,5 +1,6 @@
 #include "lang/terms.h"
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -7,141 +8,209 @@
 namespace chop::lang {
 
 namespace {
-constexpr uint32_t kFree = UINT32_MAX;
+
+// Word-at-a-time: symbol names are short, and a large problem hashes millions of them.
 uint64_t name_hash(std::string_view s) {
-  uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  uint64_t h = 0x9E3779B97F4A7C15ull ^ s.size();
+  std::size_t i = 0;
+  for (; i + 8 <= s.size(); i += 8) {
+    uint64_t w;
+    std::memcpy(&w, s.data() + i, 8);
+    h = (h ^ w) * 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 31;
+  }
+  uint64_t w = 0;
+  std::memcpy(&w, s.data() + i, s.size() - i);
+  h = (h ^ w) * 0x94D049BB133111EBull;
   return h ^ (h >> 29);
 }
+
+// A slot of an index: the hash's upper half (made non-zero, as 0 marks a free slot)
+// above a 32-bit id. The lower half of the hash picks the first slot to probe.
+uint64_t slot_of(uint64_t hash, uint32_t id) { return (hash | (1ull << 32)) >> 32 << 32 | id; }
+bool slot_matches(uint64_t slot, uint64_t hash) { return (slot >> 32) == ((hash | (1ull << 32)) >> 32); }
+uint32_t slot_id(uint64_t slot) { return static_cast<uint32_t>(slot); }
+// Maps the hash's lower half onto [0, size) without needing a power-of-two size.
+std::size_t first_slot(uint64_t hash, std::size_t size) { return static_cast<std::size_t>((hash & 0xFFFFFFFFull) * size >> 32); }
+
+// Tables grow past three quarters full: a probe scans adjacent slots and compares
+// keys only on equal hashes, so a fuller table costs little and saves memory.
+bool too_full(std::size_t used, std::size_t slots) { return used * 4 >= slots * 3; }
+
+template <class Hash>
+void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_t count, Hash hash) {
+  MappedArray<uint64_t> fresh;
+  fresh.resize_zeroed(slot_count);
+  for (std::size_t id = 0; id < count; ++id) {
+    uint64_t h = hash(id);
+    std::size_t i = first_slot(h, slot_count);
+    while (fresh[i] != 0)
+      if (++i == slot_count) i = 0;
+    fresh[i] = slot_of(h, static_cast<uint32_t>(id));
+  }
+  index = std::move(fresh);
+}
+
 }  // namespace
 
 SymbolId SymbolTable::intern(std::string_view name) {
-  if ((names_.size() + 1) * 2 > slots_.size()) grow();
-  std::size_t mask = slots_.size() - 1;
-  for (std::size_t i = name_hash(name) & mask;; i = (i + 1) & mask) {
-    if (slots_[i] == kFree) {
+  if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
+  uint64_t h = name_hash(name);
+  std::size_t n = slots_.size();
+  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
+    uint64_t slot = slots_[i];
+    if (slot == 0) {
       auto id = static_cast<SymbolId>(names_.size());
       names_.emplace_back(name);
-      slots_[i] = id;
+      slots_[i] = slot_of(h, id);
       return id;
     }
-    if (names_[slots_[i]] == name) return slots_[i];
+    if (slot_matches(slot, h) && names_[slot_id(slot)] == name) return slot_id(slot);
   }
 }
 
 SymbolId SymbolTable::find(std::string_view name) const {
   if (slots_.empty()) return UINT32_MAX;
-  std::size_t mask = slots_.size() - 1;
-  for (std::size_t i = name_hash(name) & mask;; i = (i + 1) & mask) {
-    if (slots_[i] == kFree) return UINT32_MAX;
-    if (names_[slots_[i]] == name) return slots_[i];
+  uint64_t h = name_hash(name);
+  std::size_t n = slots_.size();
+  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
+    uint64_t slot = slots_[i];
+    if (slot == 0) return UINT32_MAX;
+    if (slot_matches(slot, h) && names_[slot_id(slot)] == name) return slot_id(slot);
   }
 }
 
-void SymbolTable::grow() {
-  std::size_t size = slots_.empty() ? 256 : slots_.size() * 2;
-  slots_.assign(size, kFree);
-  std::size_t mask = size - 1;
-  for (SymbolId id = 0; id < names_.size(); ++id) {
-    std::size_t i = name_hash(names_[id]) & mask;
-    while (slots_[i] != kFree) i = (i + 1) & mask;
-    slots_[i] = id;
-  }
+void SymbolTable::rebuild(std::size_t slot_count) {
+  fill_index(slots_, slot_count, names_.size(), [&](std::size_t id) { return name_hash(names_[id]); });
 }
 
-void TermStore::reserve(std::size_t n) {
-  nodes_.reserve(nodes_.size() + n);
-  while ((index_used_ + n) * 2 > index_.size()) grow_index();
+void SymbolTable::truncate(std::size_t size) {
+  if (size >= names_.size()) return;
+  names_.resize(size);
+  rebuild(slots_.size());
 }
 
 namespace {
-constexpr TermId kEmpty = UINT32_MAX;
-}
-
-TermStore::TermStore() {
-  nodes_.push_back({TermKind::NIL, true, 0, 0, 0.0});
-  index_.assign(1024, kEmpty);
-  index_[hash_of(kNil) & (index_.size() - 1)] = kNil;
-  index_used_ = 1;
-}
-
-uint64_t TermStore::number_bits(double v) {
+uint64_t number_bits(double v) {
   if (v == 0.0) v = 0.0;  // -0.0 and 0.0 are one number
   uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
   return bits;
 }
+}  // namespace
 
-uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b, uint64_t bits) {
-  uint64_t h = (static_cast<uint64_t>(a) << 32 | b) * 0x9E3779B97F4A7C15ull;
-  h ^= (bits + static_cast<uint64_t>(kind)) * 0xC2B2AE3D27D4EB4Full;
-  return h ^ (h >> 31);
+TermStore::TermStore() {
+  nodes_.push_back({TermKind::NIL, true, 0, 0});
+  rebuild_index(1024);
 }
 
-uint64_t TermStore::hash_of(TermId t) const {
-  const TermNode& n = nodes_[t];
-  return hash_of(n.kind, n.a, n.b, n.kind == TermKind::NUMBER ? number_bits(n.num) : 0);
+void TermStore::reserve(std::size_t n) {
+  nodes_.reserve(nodes_.size() + n);
+  std::size_t want = index_.size();
+  while (too_full(nodes_.size() + n, want)) want *= 2;
+  if (want != index_.size()) rebuild_index(want);
 }
 
-void TermStore::grow_index() {
-  std::vector<TermId> old = std::move(index_);
-  index_.assign(old.size() * 2, kEmpty);
-  std::size_t mask = index_.size() - 1;
-  for (TermId t : old) {
-    if (t == kEmpty) continue;
-    std::size_t i = hash_of(t) & mask;
-    while (index_[i] != kEmpty) i = (i + 1) & mask;
-    index_[i] = t;
+void TermStore::truncate(std::size_t size, std::size_t symbol_count) {
+  if (size < nodes_.size()) {
+    nodes_.truncate(size);
+    for (TermId& t : symbol_terms_)
+      if (t >= size) t = 0;
+    for (TermId& t : var_terms_)
+      if (t >= size) t = 0;
+    rebuild_index(index_.size());
   }
+  if (symbol_terms_.size() > symbol_count) symbol_terms_.resize(symbol_count);
+  symbols_.truncate(symbol_count);
 }
 
-TermId TermStore::intern(const TermNode& n) {
-  uint64_t bits = n.kind == TermKind::NUMBER ? number_bits(n.num) : 0;
-  std::size_t mask = index_.size() - 1;
-  for (std::size_t i = hash_of(n.kind, n.a, n.b, bits) & mask;; i = (i + 1) & mask) {
-    TermId t = index_[i];
-    if (t == kEmpty) {
-      TermId id = static_cast<TermId>(nodes_.size());
-      nodes_.push_back(n);
-      if (n.kind == TermKind::NUMBER && n.num == 0.0) nodes_.back().num = 0.0;
-      index_[i] = id;
-      if (++index_used_ * 2 > index_.size()) grow_index();
+double TermStore::number_of(TermId t) const {
+  const TermNode& n = nodes_[t];
+  uint64_t bits = static_cast<uint64_t>(n.b) << 32 | n.a;
+  double v;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
+  uint64_t h = (static_cast<uint64_t>(a) << 32 | b) * 0x9E3779B97F4A7C15ull;
+  h ^= (static_cast<uint64_t>(kind) + 1) * 0xC2B2AE3D27D4EB4Full;
+  h ^= h >> 29;
+  h *= 0xBF58476D1CE4E5B9ull;
+  return h ^ (h >> 32);
+}
+
+void TermStore::rebuild_index(std::size_t slot_count) {
+  fill_index(index_, slot_count, nodes_.size(), [&](std::size_t id) {
+    const TermNode& n = nodes_[id];
+    return hash_of(n.kind, n.a, n.b);
+  });
+}
+
+TermId TermStore::intern(TermKind kind, bool ground, uint32_t a, uint32_t b) {
+  uint64_t h = hash_of(kind, a, b);
+  std::size_t n = index_.size();
+  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
+    uint64_t slot = index_[i];
+    if (slot == 0) {
+      auto id = static_cast<TermId>(nodes_.size());
+      nodes_.push_back({kind, ground, a, b});
+      index_[i] = slot_of(h, id);
+      if (too_full(nodes_.size(), n)) rebuild_index(n * 2);
       return id;
     }
-    const TermNode& m = nodes_[t];
-    if (m.kind == n.kind && m.a == n.a && m.b == n.b && (n.kind != TermKind::NUMBER || number_bits(m.num) == bits)) return t;
+    if (slot_matches(slot, h)) {
+      const TermNode& m = nodes_[slot_id(slot)];
+      if (m.kind == kind && m.a == a && m.b == b) return slot_id(slot);
+    }
   }
 }
 
 TermId TermStore::symbol(SymbolId s) {
   if (s < symbol_terms_.size() && symbol_terms_[s] != 0) return symbol_terms_[s];
-  TermId t = intern({TermKind::SYMBOL, true, s, 0, 0.0});
+  TermId t = intern(TermKind::SYMBOL, true, s, 0);
   if (s >= symbol_terms_.size()) symbol_terms_.resize(s + 1, 0);
   symbol_terms_[s] = t;
   return t;
 }
 
-TermId TermStore::number(double v) { return intern({TermKind::NUMBER, true, 0, 0, v == 0.0 ? 0.0 : v}); }
+TermId TermStore::number(double v) {
+  uint64_t bits = number_bits(v);
+  return intern(TermKind::NUMBER, true, static_cast<uint32_t>(bits), static_cast<uint32_t>(bits >> 32));
+}
 
 TermId TermStore::cons(TermId head, TermId tail) {
-  return intern({TermKind::CONS, nodes_[head].ground && nodes_[tail].ground, head, tail, 0.0});
+  return intern(TermKind::CONS, nodes_[head].ground && nodes_[tail].ground, head, tail);
 }
 
 TermId TermStore::var(uint32_t index) {
   if (index < var_terms_.size() && var_terms_[index] != 0) return var_terms_[index];
-  TermId t = intern({TermKind::VAR, false, index, 0, 0.0});
+  TermId t = intern(TermKind::VAR, false, index, 0);
   if (index >= var_terms_.size()) var_terms_.resize(index + 1, 0);
   var_terms_[index] = t;
   return t;
 }
 
 TermId TermStore::call(SymbolId function, TermId args) {
-  return intern({TermKind::CALL, false, function, args, 0.0});  // never "ground": it must be evaluated
+  return intern(TermKind::CALL, false, function, args);  // never "ground": it must be evaluated
 }
 
-TermId TermStore::list(const std::vector<TermId>& items, TermId tail) {
+TermId TermStore::list(const std::vector<TermId>& items, TermId tail) { return list(items.data(), items.data() + items.size(), tail); }
+
+TermId TermStore::list(const TermId* first, const TermId* last, TermId tail) {
   TermId t = tail;
-  for (auto it = items.rbegin(); it != items.rend(); ++it) t = cons(*it, t);
+  while (last != first) t = cons(*--last, t);
+  return t;
+}
+
+TermId TermStore::ground_list(const TermId* first, const TermId* last, TermId tail) {
+  assert(nodes_[tail].ground);
+  TermId t = tail;
+  while (last != first) {
+    --last;
+    assert(nodes_[*last].ground);
+    t = intern(TermKind::CONS, true, *last, t);
+  }
   return t;
 }
 

@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "lang/mapped_array.h"
+
 namespace chop::lang {
 
 using SymbolId = uint32_t;
@@ -21,11 +23,15 @@ public:
   SymbolId find(std::string_view name) const;
   const std::string& name(SymbolId id) const { return names_[id]; }
   std::size_t size() const { return names_.size(); }
+  // Forgets every symbol from `size` on (see TermStore::truncate).
+  void truncate(std::size_t size);
 
 private:
-  void grow();
+  void rebuild(std::size_t slot_count);
   std::deque<std::string> names_;  // a deque: names keep their address as it grows
-  std::vector<SymbolId> slots_;    // open addressing over symbol ids, keyed by their names
+  // Open addressing over symbol ids. A slot holds the upper half of the name's hash
+  // beside the id, so a probe compares names only when the hashes agree; 0 is free.
+  MappedArray<uint64_t> slots_;
 };
 
 enum class TermKind : uint8_t {
@@ -37,12 +43,13 @@ enum class TermKind : uint8_t {
   CALL,    // (call f args...): a = function symbol id (as written), b = argument list
 };
 
+// Twelve bytes, as a large initial state holds millions of these. A NUMBER keeps the
+// bits of its double in a (low half) and b (high half): read it with number_of().
 struct TermNode {
   TermKind kind;
   bool ground;  // neither a VAR nor a CALL anywhere inside: the term is its own value
   uint32_t a;
   uint32_t b;
-  double num;
 };
 
 // The store of all terms of a domain and its problems. Term ids stay valid for the
@@ -59,9 +66,17 @@ public:
   TermId var(uint32_t index);
   TermId call(SymbolId function, TermId args);
   TermId list(const std::vector<TermId>& items, TermId tail = kNil);
+  // The list of items [first, last) ending in `tail`.
+  TermId list(const TermId* first, const TermId* last, TermId tail = kNil);
+  // As list(), for items the caller knows to be ground (constants read where variables
+  // are rejected): the store does not read each item's node to find out.
+  TermId ground_list(const TermId* first, const TermId* last, TermId tail = kNil);
   // Makes room for about `n` more terms, so that reading a large problem does not
   // keep regrowing the store.
   void reserve(std::size_t n);
+  // Forgets every term from `size` on, and every symbol from `symbol_count` on: a
+  // reader that gave up half-way leaves the store as it found it.
+  void truncate(std::size_t size, std::size_t symbol_count);
 
   const TermNode& node(TermId t) const { return nodes_[t]; }
   TermKind kind(TermId t) const { return nodes_[t].kind; }
@@ -70,7 +85,7 @@ public:
   TermId head(TermId t) const { return nodes_[t].a; }
   TermId tail(TermId t) const { return nodes_[t].b; }
   SymbolId symbol_of(TermId t) const { return nodes_[t].a; }
-  double number_of(TermId t) const { return nodes_[t].num; }
+  double number_of(TermId t) const;
 
   // Elements of a proper or dotted list; `tail` receives what ends it (kNil if proper).
   std::vector<TermId> elements(TermId list, TermId* tail = nullptr) const;
@@ -80,17 +95,14 @@ public:
   std::size_t size() const { return nodes_.size(); }
 
 private:
-  static uint64_t number_bits(double v);
-  static uint64_t hash_of(TermKind kind, uint32_t a, uint32_t b, uint64_t bits);
-  uint64_t hash_of(TermId t) const;
-  void grow_index();
-  TermId intern(const TermNode& n);
+  static uint64_t hash_of(TermKind kind, uint32_t a, uint32_t b);
+  void rebuild_index(std::size_t slot_count);
+  TermId intern(TermKind kind, bool ground, uint32_t a, uint32_t b);
 
-  std::vector<TermNode> nodes_;
-  // Open addressing over term ids (kEmpty marks a free slot); the key of a slot is the
-  // node it points to, so the table costs four bytes a slot.
-  std::vector<TermId> index_;
-  std::size_t index_used_ = 0;
+  MappedArray<TermNode> nodes_;
+  // Open addressing over term ids: a slot holds the upper half of the term's hash
+  // beside its id, so a probe looks at a node only when the hashes agree; 0 is free.
+  MappedArray<uint64_t> index_;
   std::vector<TermId> symbol_terms_;  // symbol id -> its constant term, or 0 when not made yet
   std::vector<TermId> var_terms_;     // variable index -> its term
   SymbolTable symbols_;
