@@ -1,9 +1,11 @@
 #include "sexpr/reader.h"
 
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 namespace chop::sexpr {
@@ -85,29 +87,43 @@ std::string NodeRef::describe() const {
   return "?";
 }
 
+uint32_t NodeRef::offset() const { return tree_->nodes_[index_].offset; }
+
+NodeRef::ChildRange NodeRef::children_view() const {
+  if (!is_list()) return {ChildIterator(tree_, index_), ChildIterator(tree_, index_)};
+  return {ChildIterator(tree_, index_ + 1), ChildIterator(tree_, tree_->nodes_[index_].extent)};
+}
+
 std::vector<NodeRef> Tree::forms() const { return NodeRef(this, 0).children(); }
 
 namespace {
 
-bool is_delimiter(char c) { return c == '(' || c == ')' || c == ';' || std::isspace(static_cast<unsigned char>(c)); }
+// Byte classes, as the "C" locale has them (the reader never depends on a locale).
+enum : uint8_t { kSpace = 1, kDelimiter = 2, kSymbolChar = 4, kDigit = 8 };
 
-bool is_symbol_char(char c) {
-  if (std::isalnum(static_cast<unsigned char>(c))) return true;
-  switch (c) {
-    case '-': case '_': case '?': case '!': case ':': case '<': case '>': case '=':
-    case '*': case '/': case '+': case '^': case '.': case '&': case '$': case '%': case '~':
-      return true;
-    default:
-      return false;
-  }
+constexpr std::array<uint8_t, 256> make_classes() {
+  std::array<uint8_t, 256> t{};
+  for (unsigned char c : {' ', '\t', '\n', '\v', '\f', '\r'}) t[c] = kSpace | kDelimiter;
+  for (unsigned char c : {'(', ')', ';'}) t[c] = kDelimiter;
+  for (int c = '0'; c <= '9'; ++c) t[c] = kSymbolChar | kDigit;
+  for (int c = 'a'; c <= 'z'; ++c) t[c] = kSymbolChar;
+  for (int c = 'A'; c <= 'Z'; ++c) t[c] = kSymbolChar;
+  for (unsigned char c : {'-', '_', '?', '!', ':', '<', '>', '=', '*', '/', '+', '^', '.', '&', '$', '%', '~'}) t[c] = kSymbolChar;
+  return t;
 }
+constexpr std::array<uint8_t, 256> kClasses = make_classes();
+
+bool is_space(char c) { return kClasses[static_cast<unsigned char>(c)] & kSpace; }
+bool is_delimiter(char c) { return kClasses[static_cast<unsigned char>(c)] & kDelimiter; }
+bool is_symbol_char(char c) { return kClasses[static_cast<unsigned char>(c)] & kSymbolChar; }
+bool is_digit(char c) { return kClasses[static_cast<unsigned char>(c)] & kDigit; }
 
 // sign? digits ('.' digits)? ([eE] sign? digits)?
 bool is_number_token(std::string_view t) {
   std::size_t i = 0;
   auto digits = [&] {
     std::size_t start = i;
-    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+    while (i < t.size() && is_digit(t[i])) ++i;
     return i > start;
   };
   if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
@@ -127,7 +143,7 @@ bool is_number_token(std::string_view t) {
 bool looks_numeric(std::string_view t) {
   if (t.empty()) return false;
   std::size_t i = (t[0] == '+' || t[0] == '-') ? 1 : 0;
-  return i < t.size() && (std::isdigit(static_cast<unsigned char>(t[i])) || (t[i] == '.' && i + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[i + 1]))));
+  return i < t.size() && (is_digit(t[i]) || (t[i] == '.' && i + 1 < t.size() && is_digit(t[i + 1])));
 }
 
 std::string describe_char(unsigned char c) {
@@ -141,26 +157,37 @@ std::string describe_char(unsigned char c) {
 
 class Reader {
 public:
-  explicit Reader(diag::SourceRef file) : file_(std::move(file)), text_(file_->text()) {}
+  explicit Reader(diag::SourceRef file) : file_(std::move(file)), text_(file_->text()) {
+    if (text_.size() >= 0xFFFFFFF0u) fail(SourcePos{file_, 0}, "input larger than 4 GiB");
+  }
 
   Tree run() {
-    if (text_.size() >= 0xFFFFFFF0u) fail(SourcePos{file_, 0}, "input larger than 4 GiB");
     Tree tree;
-    tree.file_ = file_;
     tree.nodes_.reserve(text_.size() / 4 + 16);
+    parse(tree, 0, false, 0);
+    return tree;
+  }
+
+  // Reads the one datum that starts at `offset`, inside `depth` open lists, into `tree`
+  // (as the only form of a virtual list); returns the offset just past it.
+  std::size_t datum(Tree& tree, std::size_t offset, uint32_t depth) { return parse(tree, offset, true, depth); }
+
+  std::string_view text() const { return text_; }
+  const diag::SourceRef& file() const { return file_; }
+
+private:
+  // Reads from `i` to the end of the text, or with `one_datum` to the end of the first
+  // datum. `depth` lists are open around the text read, for the nesting limit.
+  std::size_t parse(Tree& tree, std::size_t i, bool one_datum, uint32_t depth) {
+    tree.file_ = file_;
+    tree.nodes_.clear();
     tree.nodes_.push_back({0, 0, NodeKind::LIST});
-    struct Open {
-      uint32_t node;
-      uint32_t dot_child;  // number of children when '.' was seen, or UINT32_MAX
-      uint32_t children;
-    };
-    std::vector<Open> open;
-    open.push_back({0, UINT32_MAX, 0});
-    std::size_t i = 0;
+    open_.clear();
+    open_.push_back({0, UINT32_MAX, 0});
     const std::size_t n = text_.size();
     auto pos = [&](std::size_t off) { return SourcePos{file_, static_cast<uint32_t>(off)}; };
     auto check_after_tail = [&](std::size_t off, const char* what) {
-      Open& o = open.back();
+      Open& o = open_.back();
       if (o.dot_child != UINT32_MAX && o.children == o.dot_child + 1)
         fail(pos(off), std::string("expected ')' after the tail of a dotted list, found ") + what);
     };
@@ -170,29 +197,30 @@ public:
         while (i < n && text_[i] != '\n') ++i;
         continue;
       }
-      if (std::isspace(static_cast<unsigned char>(c))) {
+      if (is_space(c)) {
         ++i;
         continue;
       }
       if (c == '(') {
         check_after_tail(i, "'('");
-        if (open.size() > kMaxNesting) fail(pos(i), "lists nested deeper than " + std::to_string(kMaxNesting) + " levels");
-        open.back().children++;
-        open.push_back({static_cast<uint32_t>(tree.nodes_.size()), UINT32_MAX, 0});
+        if (open_.size() + depth > kMaxNesting) fail(pos(i), "lists nested deeper than " + std::to_string(kMaxNesting) + " levels");
+        open_.back().children++;
+        open_.push_back({static_cast<uint32_t>(tree.nodes_.size()), UINT32_MAX, 0});
         tree.nodes_.push_back({static_cast<uint32_t>(i), 0, NodeKind::LIST});
         ++i;
         continue;
       }
       if (c == ')') {
-        if (open.size() == 1) fail(pos(i), "unexpected ')' with no list open");
-        Open o = open.back();
+        if (open_.size() == 1) fail(pos(i), "unexpected ')' with no list open");
+        Open o = open_.back();
         if (o.dot_child != UINT32_MAX && o.children == o.dot_child)
           fail(pos(i), "expected a term after '.', found ')'");
         Node& node = tree.nodes_[o.node];
         node.extent = static_cast<uint32_t>(tree.nodes_.size());
         if (o.dot_child != UINT32_MAX) node.kind = NodeKind::DOTTED_LIST;
-        open.pop_back();
+        open_.pop_back();
         ++i;
+        if (one_datum && open_.size() == 1) break;
         continue;
       }
       // An atom: read to the next delimiter.
@@ -200,8 +228,8 @@ public:
       while (i < n && !is_delimiter(text_[i])) ++i;
       std::string_view tok = text_.substr(start, i - start);
       if (tok == ".") {
-        Open& o = open.back();
-        if (open.size() == 1) fail(pos(start), "unexpected '.' outside a list");
+        Open& o = open_.back();
+        if (open_.size() == 1) fail(pos(start), "unexpected '.' outside a list");
         if (o.children == 0) fail(pos(start), "expected an element before '.' in a dotted list");
         if (o.dot_child != UINT32_MAX) fail(pos(start), "expected ')' after the tail of a dotted list, found '.'");
         o.dot_child = o.children;
@@ -219,21 +247,57 @@ public:
             fail(pos(start + k), "unexpected " + describe_char(static_cast<unsigned char>(tok[k])) + (tok[k] == '"' ? " (JSHOP2 has no strings)" : ""));
         kind = NodeKind::SYMBOL;
       }
-      open.back().children++;
+      open_.back().children++;
       tree.nodes_.push_back({static_cast<uint32_t>(start), static_cast<uint32_t>(tok.size()), kind});
+      if (one_datum && open_.size() == 1) break;
     }
-    if (open.size() > 1) {
-      const Node& unclosed = tree.nodes_[open.back().node];
+    if (open_.size() > 1) {
+      const Node& unclosed = tree.nodes_[open_.back().node];
       fail(pos(unclosed.offset), "expected ')' to close this list, found end of file");
     }
     tree.nodes_[0].extent = static_cast<uint32_t>(tree.nodes_.size());
-    return tree;
+    return i;
   }
 
-private:
+  struct Open {
+    uint32_t node;
+    uint32_t dot_child;  // number of children when '.' was seen, or UINT32_MAX
+    uint32_t children;
+  };
+
   diag::SourceRef file_;
   std::string_view text_;
+  std::vector<Open> open_;  // the lists open at the point read; kept to reuse its memory
 };
+
+Cursor::Cursor(diag::SourceRef file) : reader_(std::make_unique<Reader>(std::move(file))) {}
+Cursor::~Cursor() = default;
+
+const diag::SourceRef& Cursor::file() const { return reader_->file(); }
+
+void Cursor::skip_blanks() {
+  std::string_view text = reader_->text();
+  while (offset_ < text.size()) {
+    char c = text[offset_];
+    if (c == ';') {
+      while (offset_ < text.size() && text[offset_] != '\n') ++offset_;
+    } else if (is_space(c)) {
+      ++offset_;
+    } else {
+      return;
+    }
+  }
+}
+
+bool Cursor::at_end() const { return offset_ >= reader_->text().size(); }
+char Cursor::peek() const { return reader_->text()[offset_]; }
+
+bool Cursor::at_lone_dot() const {
+  std::string_view text = reader_->text();
+  return offset_ < text.size() && text[offset_] == '.' && (offset_ + 1 == text.size() || is_delimiter(text[offset_ + 1]));
+}
+
+void Cursor::read(Tree& into, uint32_t depth) { offset_ = static_cast<uint32_t>(reader_->datum(into, offset_, depth)); }
 
 void expected(const NodeRef& at, const std::string& what) { fail(at.pos(), "expected " + what + ", found " + at.describe()); }
 
@@ -251,7 +315,7 @@ Tree read_string(std::string name, std::string text) {
   return read(std::make_shared<diag::SourceFile>(std::move(name), std::move(text)));
 }
 
-Tree read_file(const std::string& path) {
+diag::SourceRef read_source_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) fail(SourcePos{}, "cannot open '" + path + "'");
   // Read straight into the string the source file keeps: a 50 MB problem is not copied.
@@ -263,7 +327,9 @@ Tree read_file(const std::string& path) {
     in.read(text.data(), size);
     if (!in) fail(SourcePos{}, "cannot read '" + path + "'");
   }
-  return read_string(path, std::move(text));
+  return std::make_shared<diag::SourceFile>(path, std::move(text));
 }
+
+Tree read_file(const std::string& path) { return read(read_source_file(path)); }
 
 }  // namespace chop::sexpr

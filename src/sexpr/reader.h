@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,7 @@ struct Node {
 };
 
 class Tree;
+class Reader;
 
 // A cheap handle on one node of a tree.
 class NodeRef {
@@ -49,6 +51,29 @@ public:
   std::vector<NodeRef> children() const;
   uint32_t index() const { return index_; }
   const Tree* tree() const { return tree_; }
+  uint32_t offset() const;  // byte offset of the token or '(' (pos() without the file)
+
+  // Children walked in place, without the vector children() builds.
+  class ChildIterator {
+  public:
+    ChildIterator(const Tree* tree, uint32_t index) : tree_(tree), index_(index) {}
+    NodeRef operator*() const { return NodeRef(tree_, index_); }
+    ChildIterator& operator++() {
+      index_ = NodeRef(tree_, index_).next_sibling();
+      return *this;
+    }
+    bool operator!=(const ChildIterator& o) const { return index_ != o.index_; }
+
+  private:
+    const Tree* tree_;
+    uint32_t index_;
+  };
+  struct ChildRange {
+    ChildIterator first, last;
+    ChildIterator begin() const { return first; }
+    ChildIterator end() const { return last; }
+  };
+  ChildRange children_view() const;
 
   // A short description for messages: "symbol 'foo'", "number 3", "a list", "')'".
   std::string describe() const;
@@ -73,6 +98,30 @@ private:
   std::vector<Node> nodes_;  // nodes_[0] is a virtual list holding the whole file
 };
 
+// Reads a file one datum at a time, for a caller that walks a long list (the initial
+// state of a large problem) without a tree of the whole file. Each datum read goes into
+// a tree of its own, with the same offsets as in a tree of the whole file, and is
+// checked exactly as read() checks it: malformed text throws diag::InputError.
+class Cursor {
+public:
+  explicit Cursor(diag::SourceRef file);
+  ~Cursor();
+
+  void skip_blanks();  // whitespace and comments
+  bool at_end() const;
+  char peek() const;         // the byte at the cursor; not at the end
+  bool at_lone_dot() const;  // a '.' token, which is no datum
+  void step() { ++offset_; }  // past a '(' or ')'
+  uint32_t offset() const { return offset_; }
+  // Reads the datum at the cursor, `depth` lists deep, into `into` and moves past it.
+  void read(Tree& into, uint32_t depth);
+  const diag::SourceRef& file() const;
+
+private:
+  std::unique_ptr<Reader> reader_;
+  uint32_t offset_ = 0;
+};
+
 // Deepest list nesting accepted; deeper input is rejected with a message rather than
 // risking the stack of anything that walks the tree.
 inline constexpr uint32_t kMaxNesting = 1000;
@@ -80,6 +129,8 @@ inline constexpr uint32_t kMaxNesting = 1000;
 Tree read(diag::SourceRef file);
 Tree read_string(std::string name, std::string text);
 Tree read_file(const std::string& path);  // throws InputError when the file cannot be read
+// The text of a file, not yet read into a tree; throws InputError as read_file() does.
+diag::SourceRef read_source_file(const std::string& path);
 
 std::string fold_case(std::string_view s);
 
