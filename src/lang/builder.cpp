@@ -24,6 +24,11 @@ public:
 
   void domain(const sexpr::Tree& tree);
   void problem(const sexpr::Tree& tree);
+  // Builds a problem without a tree of the whole file: the initial state is read atom
+  // by atom, so a large problem costs its text, its terms and little else. Handles a
+  // well-formed file only; returns false (or throws) for anything else, after which
+  // the caller rolls the term store back and runs problem() for the exact message.
+  bool problem_streaming(const diag::SourceRef& file);
 
 private:
   // ---- errors -------------------------------------------------------------------------
@@ -64,12 +69,32 @@ private:
 
   // ---- names and terms ----------------------------------------------------------------
   SymbolId intern(const NodeRef& n) {
-    // Folds into a reused buffer: no allocation per symbol of a large problem.
     std::string_view raw = n.text();
+    // Most names are written in lower case already: intern them straight from the text.
+    bool folded = true;
+    for (char ch : raw)
+      if (ch >= 'A' && ch <= 'Z') {
+        folded = false;
+        break;
+      }
+    if (folded) return terms_.symbols().intern(raw);
+    // Folds into a reused buffer: no allocation per symbol of a large problem.
     fold_buffer_.assign(raw.begin(), raw.end());
     for (char& ch : fold_buffer_) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     return terms_.symbols().intern(fold_buffer_);
   }
+
+  // The list of the terms pushed on stack_ since `mark`, which it pops. Where variables
+  // are rejected (vars_ unset) every term is ground, and the store need not look.
+  TermId list_from(std::size_t mark, TermId tail = TermStore::kNil) {
+    const TermId* first = stack_.data() + mark;
+    const TermId* last = stack_.data() + stack_.size();
+    TermId t = vars_ ? terms_.list(first, last, tail) : terms_.ground_list(first, last, tail);
+    stack_.resize(mark);
+    return t;
+  }
+
+  static bool is_empty_list(const NodeRef& n) { return !(n.children_view().begin() != n.children_view().end()); }
 
   uint32_t variable(const NodeRef& n) {
     std::string name = n.folded().substr(1);
@@ -94,21 +119,22 @@ private:
       }
       case sexpr::NodeKind::LIST:
       case sexpr::NodeKind::DOTTED_LIST: {
-        auto items = n.children();
-        if (items.empty()) return TermStore::kNil;
-        if (!n.is_dotted() && items[0].is_symbol("call")) {
-          if (!vars_) fail(n, "expected a ground term " + ground_where_ + ", found a call term");
-          return call_term(n, items);
-        }
-        TermId tail = TermStore::kNil;
+        if (is_empty_list(n)) return TermStore::kNil;
         if (n.is_dotted()) {
-          tail = term(items.back());
+          auto items = n.children();
+          TermId tail = term(items.back());  // the tail first, as ids follow creation order
           items.pop_back();
+          std::size_t mark = stack_.size();
+          for (auto& it : items) stack_.push_back(term(it));
+          return list_from(mark, tail);
         }
-        std::vector<TermId> ts;
-        ts.reserve(items.size());
-        for (auto& it : items) ts.push_back(term(it));
-        return terms_.list(ts, tail);
+        if ((*n.children_view().begin()).is_symbol("call")) {
+          if (!vars_) fail(n, "expected a ground term " + ground_where_ + ", found a call term");
+          return call_term(n, n.children());
+        }
+        std::size_t mark = stack_.size();
+        for (NodeRef it : n.children_view()) stack_.push_back(term(it));
+        return list_from(mark);
       }
     }
     expected(n, "a term");
@@ -127,17 +153,19 @@ private:
 
   // (pred args...) with a plain symbol as predicate.
   TermId atom(const NodeRef& n, SymbolId* pred_out, const char* what = "an atom") {
-    if (!n.is_list() || n.size() == 0) expected(n, what);
+    if (!n.is_list() || is_empty_list(n)) expected(n, what);
     if (n.is_dotted()) fail(n, std::string("expected ") + what + ", found a dotted list");
-    auto items = n.children();
-    const NodeRef& head = items[0];
+    auto items = n.children_view();
+    auto it = items.begin();
+    const NodeRef head = *it;
     if (!head.is_symbol() || is_variable(head) || is_keyword(head) || head.is_symbol("nil") || head.text()[0] == '!')
       fail(head, std::string("expected a predicate name, found ") + head.describe());
     SymbolId pred = intern(head);
     if (pred_out) *pred_out = pred;
-    std::vector<TermId> ts{terms_.symbol(pred)};
-    for (std::size_t i = 1; i < items.size(); ++i) ts.push_back(term(items[i]));
-    return terms_.list(ts);
+    std::size_t mark = stack_.size();
+    stack_.push_back(terms_.symbol(pred));
+    for (++it; it != items.end(); ++it) stack_.push_back(term(*it));
+    return list_from(mark);
   }
 
   // ---- logical expressions ------------------------------------------------------------
@@ -483,7 +511,8 @@ private:
   VarTable* vars_ = nullptr;
   std::string ground_where_ = "here";  // where ground terms are required, for messages
   std::vector<std::string> context_;
-  std::string fold_buffer_;  // reused by intern()
+  std::string fold_buffer_;    // reused by intern()
+  std::vector<TermId> stack_;  // items of the lists being built, innermost last
 };
 
 void Builder::domain(const sexpr::Tree& tree) {
@@ -546,7 +575,82 @@ void Builder::problem(const sexpr::Tree& tree) {
   model_.problems.push_back(std::move(p));
 }
 
+bool Builder::problem_streaming(const diag::SourceRef& file) {
+  sexpr::Cursor cursor(file);
+  sexpr::Tree tree;  // one datum at a time
+  const NodeRef datum(&tree, 1);
+  // Reads the next element of a list `depth` deep; false at its ')' or at anything the
+  // tree path must report.
+  auto next = [&](uint32_t depth) {
+    cursor.skip_blanks();
+    if (cursor.at_end() || cursor.peek() == ')' || cursor.at_lone_dot()) return false;
+    cursor.read(tree, depth);
+    return true;
+  };
+  auto at_close = [&] {
+    cursor.skip_blanks();
+    return !cursor.at_end() && cursor.peek() == ')';
+  };
+
+  cursor.skip_blanks();
+  if (cursor.at_end() || cursor.peek() != '(') return false;
+  Problem p;
+  p.pos = diag::SourcePos{file, cursor.offset()};
+  p.file = file;
+  cursor.step();
+  if (!next(1) || !datum.is_symbol("defproblem")) return false;
+  if (!next(1)) return false;
+  p.name = name_of(datum, "a problem name");
+  if (!next(1)) return false;
+  p.domain_name = name_of(datum, "the domain name");
+  const diag::SourcePos domain_pos = datum.pos();
+  while (!at_close()) {
+    ProblemPart part;
+    part.pos = diag::SourcePos{file, cursor.offset()};
+    if (cursor.at_end() || cursor.at_lone_dot()) return false;
+    if (cursor.peek() == '(') {
+      cursor.step();
+      vars_ = nullptr;
+      ground_where_ = "in an initial state atom";
+      while (next(2)) {
+        part.atoms.push_back(atom(datum, nullptr, "a ground atom"));
+        part.atom_offsets.push_back(datum.offset());
+      }
+      if (!at_close()) return false;
+      cursor.step();
+    } else {
+      cursor.read(tree, 1);
+      if (!datum.is_nil()) return false;
+    }
+    if (!next(1)) return false;  // each initial state needs its task list
+    ground_where_ = "in a problem's task list";
+    part.tasks = task_tree(datum);
+    p.parts.push_back(std::move(part));
+  }
+  if (p.parts.empty()) return false;
+  cursor.step();
+  cursor.skip_blanks();
+  if (!cursor.at_end()) return false;  // more forms: the tree path says what is wrong
+  if (!model_.domain.name.empty() && p.domain_name != model_.domain.name)
+    sink_.warn(domain_pos, "problem '" + p.name + "' names domain '" + p.domain_name + "', but the domain loaded is '" + model_.domain.name + "'");
+  model_.problems.push_back(std::move(p));
+  return true;
+}
+
 }  // namespace
+
+void build_problem_source(Model& model, const diag::SourceRef& file, diag::DiagnosticSink& sink) {
+  TermStore& terms = *model.terms;
+  const std::size_t term_count = terms.size();
+  const std::size_t symbol_count = terms.symbols().size();
+  try {
+    if (Builder(model, sink).problem_streaming(file)) return;
+  } catch (const InputError&) {
+    // Reported below, by the tree path, with the message and position it always gave.
+  }
+  terms.truncate(term_count, symbol_count);
+  build_problem(model, sexpr::read(file), sink);
+}
 
 void build_domain(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { Builder(model, sink).domain(tree); }
 void build_problem(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { Builder(model, sink).problem(tree); }
