@@ -1,27 +1,42 @@
 #include "diag/diagnostic.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 
 namespace chop::diag {
 
-SourceFile::SourceFile(std::string name, std::string text)
-    : name_(std::move(name)), text_(std::move(text)) {
-  line_starts_.push_back(0);
-  for (uint32_t i = 0; i < text_.size(); ++i)
-    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+SourceFile::SourceFile(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)), view_(text_) {}
+
+SourceFile::SourceFile(std::string name, Mapping mapping)
+    : name_(std::move(name)), mapping_(mapping), view_(mapping.data, mapping.size) {}
+
+SourceFile::~SourceFile() {
+  if (mapping_.data) munmap(const_cast<char*>(mapping_.data), mapping_.size);
+}
+
+const std::vector<uint32_t>& SourceFile::line_starts() const {
+  std::call_once(lines_once_, [this] {
+    line_starts_.push_back(0);
+    for (std::size_t i = view_.find('\n'); i != std::string_view::npos; i = view_.find('\n', i + 1))
+      line_starts_.push_back(static_cast<uint32_t>(i + 1));
+  });
+  return line_starts_;
 }
 
 SourceFile::LineCol SourceFile::line_col(uint32_t offset) const {
-  auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
-  auto line = static_cast<uint32_t>(it - line_starts_.begin());
-  return {line, offset - line_starts_[line - 1] + 1};
+  const auto& starts = line_starts();
+  auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+  auto line = static_cast<uint32_t>(it - starts.begin());
+  return {line, offset - starts[line - 1] + 1};
 }
 
 std::string_view SourceFile::line_text(uint32_t line) const {
-  if (line == 0 || line > line_starts_.size()) return {};
-  uint32_t begin = line_starts_[line - 1];
-  uint32_t end = line < line_starts_.size() ? line_starts_[line] : static_cast<uint32_t>(text_.size());
-  std::string_view s(text_.data() + begin, end - begin);
+  const auto& starts = line_starts();
+  if (line == 0 || line > starts.size()) return {};
+  uint32_t begin = starts[line - 1];
+  uint32_t end = line < starts.size() ? starts[line] : static_cast<uint32_t>(view_.size());
+  std::string_view s(view_.data() + begin, end - begin);
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
   return s;
 }

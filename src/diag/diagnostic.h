@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,9 +15,19 @@ namespace chop::diag {
 class SourceFile {
 public:
   SourceFile(std::string name, std::string text);
+  // Text in a read-only mapping of `size` bytes at `data` (a mapped file), which the
+  // SourceFile owns and unmaps: a large file is neither copied nor read twice.
+  struct Mapping {
+    const char* data;
+    std::size_t size;
+  };
+  SourceFile(std::string name, Mapping mapping);
+  ~SourceFile();
+  SourceFile(const SourceFile&) = delete;
+  SourceFile& operator=(const SourceFile&) = delete;
 
   const std::string& name() const { return name_; }
-  const std::string& text() const { return text_; }
+  std::string_view text() const { return view_; }
 
   // 1-based line and column of a byte offset (column counts bytes).
   struct LineCol {
@@ -29,9 +40,15 @@ public:
   std::string_view line_text(uint32_t line) const;
 
 private:
+  // Where lines begin is found on the first question: most files never need it.
+  const std::vector<uint32_t>& line_starts() const;
+
   std::string name_;
-  std::string text_;
-  std::vector<uint32_t> line_starts_;  // byte offset where each line begins
+  std::string text_;     // owned text, unless mapped
+  Mapping mapping_{nullptr, 0};
+  std::string_view view_;  // the text, owned or mapped
+  mutable std::once_flag lines_once_;
+  mutable std::vector<uint32_t> line_starts_;  // byte offset where each line begins
 };
 
 using SourceRef = std::shared_ptr<const SourceFile>;

@@ -46,7 +46,7 @@ private:
   }
   // Offset of the ')' closing a list: after its last element, past blanks and comments.
   static uint32_t close_offset(const NodeRef& list) {
-    const std::string& text = list.pos().file->text();
+    std::string_view text = list.pos().file->text();
     std::size_t i = list.pos().offset + 1;
     if (list.index() == 0) return static_cast<uint32_t>(text.size());  // the whole file
     std::size_t n = list.size();
