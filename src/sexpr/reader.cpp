@@ -1,5 +1,10 @@
 #include "sexpr/reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -186,10 +191,10 @@ private:
     open_.push_back({0, UINT32_MAX, 0});
     const std::size_t n = text_.size();
     auto pos = [&](std::size_t off) { return SourcePos{file_, static_cast<uint32_t>(off)}; };
-    auto check_after_tail = [&](std::size_t off, const char* what) {
+    auto check_after_tail = [&](std::size_t off, std::string_view what) {
       Open& o = open_.back();
       if (o.dot_child != UINT32_MAX && o.children == o.dot_child + 1)
-        fail(pos(off), std::string("expected ')' after the tail of a dotted list, found ") + what);
+        fail(pos(off), "expected ')' after the tail of a dotted list, found " + std::string(what));
     };
     while (i < n) {
       char c = text_[i];
@@ -235,7 +240,10 @@ private:
         o.dot_child = o.children;
         continue;
       }
-      check_after_tail(start, ("'" + std::string(tok.substr(0, 40)) + "'").c_str());
+      {
+        Open& o = open_.back();  // the message is built only when it is needed
+        if (o.dot_child != UINT32_MAX && o.children == o.dot_child + 1) check_after_tail(start, "'" + std::string(tok.substr(0, 40)) + "'");
+      }
       NodeKind kind;
       if (looks_numeric(tok)) {
         if (!is_number_token(tok))
@@ -316,9 +324,22 @@ Tree read_string(std::string name, std::string text) {
 }
 
 diag::SourceRef read_source_file(const std::string& path) {
+  // A regular file is mapped rather than read: no copy of a 50 MB problem, and its
+  // pages come straight from the page cache. Anything else (a pipe) is read.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    struct stat st;
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      auto size = static_cast<std::size_t>(st.st_size);
+      void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      ::close(fd);
+      if (p != MAP_FAILED) return std::make_shared<diag::SourceFile>(path, diag::SourceFile::Mapping{static_cast<const char*>(p), size});
+    } else {
+      ::close(fd);
+    }
+  }
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) fail(SourcePos{}, "cannot open '" + path + "'");
-  // Read straight into the string the source file keeps: a 50 MB problem is not copied.
   std::string text;
   auto size = in.tellg();
   if (size > 0) {
