@@ -1,5 +1,6 @@
 #include "lang/builder.h"
 
+#include <array>
 #include <cctype>
 
 #include <unordered_set>
@@ -513,6 +514,142 @@ private:
   std::vector<std::string> context_;
   std::string fold_buffer_;    // reused by intern()
   std::vector<TermId> stack_;  // items of the lists being built, innermost last
+
+  // ---- prefetching for large initial states --------------------------------------------
+  // Building an atom looks up each of its symbols and then each of its list cells in
+  // tables far larger than the cache, and each lookup waits for the one before. For
+  // a batch of atoms already read, these passes work out which entries the build will
+  // read or fill, and touch them a stage at a time so that the misses overlap. They
+  // only read: what they find is a guess (hashes are not checked against names or
+  // nodes), and the build that follows is unchanged and checks everything itself.
+  std::array<sexpr::Tree, 32> batch_;
+  static constexpr uint32_t kUnknown = UINT32_MAX;
+  struct Element {  // one symbol of an atom of the batch
+    std::string_view name;
+    uint64_t hash;
+    SymbolId symbol = kUnknown;  // its id, if interned already
+    TermId term = kUnknown;      // its constant term, if made already
+  };
+  struct PlannedAtom {
+    uint32_t first = 0, count = 0;  // its elements in elements_
+    bool plain = true;              // only lower-case symbols: predictable
+    uint32_t known_cells = 0;       // cells, innermost first, found in the store
+    TermId outer_known = TermStore::kNil;
+  };
+  std::vector<Element> elements_;
+  std::vector<PlannedAtom> planned_;
+  // Terms and symbols the batch will make, as predicted: small open-addressed maps from
+  // a key to the id it will get, cleared for each batch.
+  struct Predicted {
+    uint64_t key;
+    uint32_t id;
+  };
+  std::array<Predicted, 1024> predicted_{};
+  std::array<uint32_t, 1024> predicted_batch_{};  // the batch that filled each entry
+  uint32_t batch_number_ = 0;
+
+  uint32_t* predicted(uint64_t key, bool* inserted) {
+    std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 54;
+    for (;; i = (i + 1) & (predicted_.size() - 1)) {
+      if (predicted_batch_[i] != batch_number_) {
+        predicted_batch_[i] = batch_number_;
+        predicted_[i] = {key, kUnknown};
+        *inserted = true;
+        return &predicted_[i].id;
+      }
+      if (predicted_[i].key == key) {
+        *inserted = false;
+        return &predicted_[i].id;
+      }
+    }
+  }
+
+  void prefetch_atoms(std::size_t count) {
+    SymbolTable& symbols = terms_.symbols();
+    elements_.clear();
+    planned_.clear();
+    // 1. Hash each symbol and fetch the slot where its lookup starts.
+    for (std::size_t i = 0; i < count; ++i) {
+      PlannedAtom a;
+      a.first = static_cast<uint32_t>(elements_.size());
+      for (NodeRef e : NodeRef(&batch_[i], 1).children_view()) {
+        if (!e.is_symbol()) {
+          a.plain = false;
+          continue;
+        }
+        std::string_view name = e.text();
+        for (char ch : name) a.plain &= !(ch >= 'A' && ch <= 'Z');
+        elements_.push_back({name, SymbolTable::hash(name)});
+        symbols.prefetch_slot(elements_.back().hash);
+      }
+      a.count = static_cast<uint32_t>(elements_.size()) - a.first;
+      planned_.push_back(a);
+    }
+    // 2. Symbol ids; fetch their names and constant terms.
+    for (Element& e : elements_) {
+      e.symbol = symbols.likely_id(e.hash);
+      if (e.symbol == kUnknown) continue;
+      symbols.prefetch_name(e.symbol);
+      terms_.prefetch_symbol(e.symbol);
+    }
+    for (Element& e : elements_)
+      if (e.symbol != kUnknown)
+        if (TermId t = terms_.made_symbol(e.symbol)) e.term = t;
+    // 3. Cells that exist already, innermost first: each level needs the one below.
+    for (uint32_t level = 0;; ++level) {
+      bool any = false;
+      for (PlannedAtom& a : planned_) {
+        if (!a.plain || a.known_cells != level || level >= a.count) continue;
+        TermId head = elements_[a.first + a.count - 1 - level].term;
+        if (head == kUnknown) continue;
+        terms_.prefetch_cons_slot(head, a.outer_known);
+        any = true;
+      }
+      if (!any) break;
+      for (PlannedAtom& a : planned_) {
+        if (!a.plain || a.known_cells != level || level >= a.count) continue;
+        TermId head = elements_[a.first + a.count - 1 - level].term;
+        if (head == kUnknown) continue;
+        TermId cell = terms_.likely_cons(head, a.outer_known);
+        if (cell == kUnknown) continue;
+        a.outer_known = cell;
+        a.known_cells = level + 1;
+      }
+    }
+    // 4. Replay the build's order of creation to predict the ids of new symbols and
+    // terms, and fetch the slots the new cells will be entered in.
+    ++batch_number_;
+    uint32_t next_symbol = static_cast<uint32_t>(symbols.size());
+    uint32_t next_term = static_cast<uint32_t>(terms_.size());
+    for (const PlannedAtom& a : planned_) {
+      if (!a.plain) break;  // beyond this point the ids are unknown
+      for (uint32_t k = a.first; k < a.first + a.count; ++k) {
+        Element& e = elements_[k];
+        bool inserted;
+        if (e.symbol == kUnknown) {  // a new symbol, unless the batch made it already
+          uint32_t* id = predicted(e.hash, &inserted);
+          if (inserted) *id = next_symbol++;
+          e.symbol = *id;
+        }
+        if (e.term == kUnknown) {
+          uint32_t* id = predicted(uint64_t{1} << 63 | e.symbol, &inserted);
+          if (inserted) *id = next_term++;
+          e.term = *id;
+        }
+      }
+      TermId tail = a.outer_known;
+      for (uint32_t level = a.known_cells; level < a.count; ++level) {
+        TermId head = elements_[a.first + a.count - 1 - level].term;
+        bool inserted;
+        uint32_t* id = predicted(uint64_t{head} << 32 | tail, &inserted);
+        if (inserted) {
+          *id = next_term++;
+          terms_.prefetch_cons_slot(head, tail);
+        }
+        tail = *id;
+      }
+    }
+  }
 };
 
 void Builder::domain(const sexpr::Tree& tree) {
@@ -581,12 +718,13 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
   const NodeRef datum(&tree, 1);
   // Reads the next element of a list `depth` deep; false at its ')' or at anything the
   // tree path must report.
-  auto next = [&](uint32_t depth) {
+  auto next_into = [&](sexpr::Tree& into, uint32_t depth) {
     cursor.skip_blanks();
     if (cursor.at_end() || cursor.peek() == ')' || cursor.at_lone_dot()) return false;
-    cursor.read(tree, depth);
+    cursor.read(into, depth);
     return true;
   };
+  auto next = [&](uint32_t depth) { return next_into(tree, depth); };
   auto at_close = [&] {
     cursor.skip_blanks();
     return !cursor.at_end() && cursor.peek() == ')';
@@ -610,12 +748,24 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
     if (cursor.at_end() || cursor.at_lone_dot()) return false;
     if (cursor.peek() == '(') {
       cursor.step();
+      // About one atom per 16 bytes of text left: room reserved, not memory touched.
+      std::size_t room = (file->text().size() - cursor.offset()) / 16;
+      part.atoms.reserve(room);
+      part.atom_offsets.reserve(room);
       vars_ = nullptr;
       ground_where_ = "in an initial state atom";
-      while (next(2)) {
-        part.atoms.push_back(atom(datum, nullptr, "a ground atom"));
-        part.atom_offsets.push_back(datum.offset());
-      }
+      // Atoms are read a batch at a time, so that the table entries they need can be
+      // fetched from memory together rather than one miss after another.
+      std::size_t count;
+      do {
+        for (count = 0; count < batch_.size() && next_into(batch_[count], 2); ++count) {}
+        prefetch_atoms(count);
+        for (std::size_t i = 0; i < count; ++i) {
+          const NodeRef a(&batch_[i], 1);
+          part.atoms.push_back(atom(a, nullptr, "a ground atom"));
+          part.atom_offsets.push_back(a.offset());
+        }
+      } while (count == batch_.size());
       if (!at_close()) return false;
       cursor.step();
     } else {

@@ -41,8 +41,19 @@ template <class Hash>
 void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_t count, Hash hash) {
   MappedArray<uint64_t> fresh;
   fresh.resize_zeroed(slot_count);
+  // Hashes are computed a few ids ahead so that the slots' cache lines are on their way.
+  constexpr std::size_t kAhead = 16;
+  uint64_t ahead[kAhead];
+  for (std::size_t id = 0; id < count && id < kAhead; ++id) {
+    ahead[id] = hash(id);
+    __builtin_prefetch(&fresh[first_slot(ahead[id], slot_count)], 1);
+  }
   for (std::size_t id = 0; id < count; ++id) {
-    uint64_t h = hash(id);
+    uint64_t h = ahead[id % kAhead];
+    if (id + kAhead < count) {
+      ahead[id % kAhead] = hash(id + kAhead);
+      __builtin_prefetch(&fresh[first_slot(ahead[id % kAhead], slot_count)], 1);
+    }
     std::size_t i = first_slot(h, slot_count);
     while (fresh[i] != 0)
       if (++i == slot_count) i = 0;
@@ -82,6 +93,26 @@ SymbolId SymbolTable::find(std::string_view name) const {
 
 void SymbolTable::rebuild(std::size_t slot_count) {
   fill_index(slots_, slot_count, names_.size(), [&](std::size_t id) { return name_hash(names_[id]); });
+}
+
+uint64_t SymbolTable::hash(std::string_view name) { return name_hash(name); }
+
+void SymbolTable::prefetch_slot(uint64_t hash) const {
+  if (!slots_.empty()) __builtin_prefetch(&slots_[first_slot(hash, slots_.size())]);
+}
+
+SymbolId SymbolTable::likely_id(uint64_t hash) const {
+  std::size_t n = slots_.size();
+  if (n == 0) return UINT32_MAX;
+  for (std::size_t i = first_slot(hash, n);; i = i + 1 == n ? 0 : i + 1) {
+    uint64_t slot = slots_[i];
+    if (slot == 0) return UINT32_MAX;
+    if (slot_matches(slot, hash)) return slot_id(slot);
+  }
+}
+
+void SymbolTable::prefetch_name(SymbolId id) const {
+  if (id < names_.size()) __builtin_prefetch(&names_[id]);
 }
 
 void SymbolTable::truncate(std::size_t size) {
@@ -138,6 +169,27 @@ uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
   h ^= h >> 29;
   h *= 0xBF58476D1CE4E5B9ull;
   return h ^ (h >> 32);
+}
+
+void TermStore::prefetch_symbol(SymbolId s) const {
+  if (s < symbol_terms_.size()) __builtin_prefetch(&symbol_terms_[s]);
+}
+
+void TermStore::prefetch_cons_slot(TermId head, TermId tail) const {
+  __builtin_prefetch(&index_[first_slot(hash_of(TermKind::CONS, head, tail), index_.size())]);
+}
+
+TermId TermStore::likely_cons(TermId head, TermId tail) const {
+  uint64_t h = hash_of(TermKind::CONS, head, tail);
+  std::size_t n = index_.size();
+  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
+    uint64_t slot = index_[i];
+    if (slot == 0) return UINT32_MAX;
+    if (slot_matches(slot, h)) {
+      __builtin_prefetch(&nodes_[slot_id(slot)]);
+      return slot_id(slot);
+    }
+  }
 }
 
 void TermStore::rebuild_index(std::size_t slot_count) {

@@ -26,6 +26,14 @@ public:
   // Forgets every symbol from `size` on (see TermStore::truncate).
   void truncate(std::size_t size);
 
+  // Hints for a reader about to intern many names: they only read, and bring into
+  // the cache what intern() will look at (see the builder's prefetching).
+  static uint64_t hash(std::string_view name);
+  void prefetch_slot(uint64_t hash) const;
+  // The id in the first slot whose hash matches, names not compared; UINT32_MAX if none.
+  SymbolId likely_id(uint64_t hash) const;
+  void prefetch_name(SymbolId id) const;
+
 private:
   void rebuild(std::size_t slot_count);
   std::deque<std::string> names_;  // a deque: names keep their address as it grows
@@ -77,6 +85,14 @@ public:
   // Forgets every term from `size` on, and every symbol from `symbol_count` on: a
   // reader that gave up half-way leaves the store as it found it.
   void truncate(std::size_t size, std::size_t symbol_count);
+
+  // Read-only hints for a reader about to build many terms (see SymbolTable).
+  void prefetch_symbol(SymbolId s) const;
+  TermId made_symbol(SymbolId s) const { return s < symbol_terms_.size() ? symbol_terms_[s] : 0; }  // 0: not made yet
+  void prefetch_cons_slot(TermId head, TermId tail) const;
+  // The id in the first slot whose hash matches (head . tail), nodes not compared;
+  // UINT32_MAX if none. Brings that node into the cache.
+  TermId likely_cons(TermId head, TermId tail) const;
 
   const TermNode& node(TermId t) const { return nodes_[t]; }
   TermKind kind(TermId t) const { return nodes_[t].kind; }
