@@ -1,5 +1,6 @@
 #include "lang/builder.h"
 
+#include <array>
 #include <cctype>
 
 #include <unordered_set>
@@ -24,6 +25,11 @@ public:
 
   void domain(const sexpr::Tree& tree);
   void problem(const sexpr::Tree& tree);
+  // Builds a problem without a tree of the whole file: the initial state is read atom
+  // by atom, so a large problem costs its text, its terms and little else. Handles a
+  // well-formed file only; returns false (or throws) for anything else, after which
+  // the caller rolls the term store back and runs problem() for the exact message.
+  bool problem_streaming(const diag::SourceRef& file);
 
 private:
   // ---- errors -------------------------------------------------------------------------
@@ -41,7 +47,7 @@ private:
   }
   // Offset of the ')' closing a list: after its last element, past blanks and comments.
   static uint32_t close_offset(const NodeRef& list) {
-    const std::string& text = list.pos().file->text();
+    std::string_view text = list.pos().file->text();
     std::size_t i = list.pos().offset + 1;
     if (list.index() == 0) return static_cast<uint32_t>(text.size());  // the whole file
     std::size_t n = list.size();
@@ -64,12 +70,32 @@ private:
 
   // ---- names and terms ----------------------------------------------------------------
   SymbolId intern(const NodeRef& n) {
-    // Folds into a reused buffer: no allocation per symbol of a large problem.
     std::string_view raw = n.text();
+    // Most names are written in lower case already: intern them straight from the text.
+    bool folded = true;
+    for (char ch : raw)
+      if (ch >= 'A' && ch <= 'Z') {
+        folded = false;
+        break;
+      }
+    if (folded) return terms_.symbols().intern(raw);
+    // Folds into a reused buffer: no allocation per symbol of a large problem.
     fold_buffer_.assign(raw.begin(), raw.end());
     for (char& ch : fold_buffer_) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     return terms_.symbols().intern(fold_buffer_);
   }
+
+  // The list of the terms pushed on stack_ since `mark`, which it pops. Where variables
+  // are rejected (vars_ unset) every term is ground, and the store need not look.
+  TermId list_from(std::size_t mark, TermId tail = TermStore::kNil) {
+    const TermId* first = stack_.data() + mark;
+    const TermId* last = stack_.data() + stack_.size();
+    TermId t = vars_ ? terms_.list(first, last, tail) : terms_.ground_list(first, last, tail);
+    stack_.resize(mark);
+    return t;
+  }
+
+  static bool is_empty_list(const NodeRef& n) { return !(n.children_view().begin() != n.children_view().end()); }
 
   uint32_t variable(const NodeRef& n) {
     std::string name = n.folded().substr(1);
@@ -94,21 +120,22 @@ private:
       }
       case sexpr::NodeKind::LIST:
       case sexpr::NodeKind::DOTTED_LIST: {
-        auto items = n.children();
-        if (items.empty()) return TermStore::kNil;
-        if (!n.is_dotted() && items[0].is_symbol("call")) {
-          if (!vars_) fail(n, "expected a ground term " + ground_where_ + ", found a call term");
-          return call_term(n, items);
-        }
-        TermId tail = TermStore::kNil;
+        if (is_empty_list(n)) return TermStore::kNil;
         if (n.is_dotted()) {
-          tail = term(items.back());
+          auto items = n.children();
+          TermId tail = term(items.back());  // the tail first, as ids follow creation order
           items.pop_back();
+          std::size_t mark = stack_.size();
+          for (auto& it : items) stack_.push_back(term(it));
+          return list_from(mark, tail);
         }
-        std::vector<TermId> ts;
-        ts.reserve(items.size());
-        for (auto& it : items) ts.push_back(term(it));
-        return terms_.list(ts, tail);
+        if ((*n.children_view().begin()).is_symbol("call")) {
+          if (!vars_) fail(n, "expected a ground term " + ground_where_ + ", found a call term");
+          return call_term(n, n.children());
+        }
+        std::size_t mark = stack_.size();
+        for (NodeRef it : n.children_view()) stack_.push_back(term(it));
+        return list_from(mark);
       }
     }
     expected(n, "a term");
@@ -127,17 +154,19 @@ private:
 
   // (pred args...) with a plain symbol as predicate.
   TermId atom(const NodeRef& n, SymbolId* pred_out, const char* what = "an atom") {
-    if (!n.is_list() || n.size() == 0) expected(n, what);
+    if (!n.is_list() || is_empty_list(n)) expected(n, what);
     if (n.is_dotted()) fail(n, std::string("expected ") + what + ", found a dotted list");
-    auto items = n.children();
-    const NodeRef& head = items[0];
+    auto items = n.children_view();
+    auto it = items.begin();
+    const NodeRef head = *it;
     if (!head.is_symbol() || is_variable(head) || is_keyword(head) || head.is_symbol("nil") || head.text()[0] == '!')
       fail(head, std::string("expected a predicate name, found ") + head.describe());
     SymbolId pred = intern(head);
     if (pred_out) *pred_out = pred;
-    std::vector<TermId> ts{terms_.symbol(pred)};
-    for (std::size_t i = 1; i < items.size(); ++i) ts.push_back(term(items[i]));
-    return terms_.list(ts);
+    std::size_t mark = stack_.size();
+    stack_.push_back(terms_.symbol(pred));
+    for (++it; it != items.end(); ++it) stack_.push_back(term(*it));
+    return list_from(mark);
   }
 
   // ---- logical expressions ------------------------------------------------------------
@@ -483,7 +512,144 @@ private:
   VarTable* vars_ = nullptr;
   std::string ground_where_ = "here";  // where ground terms are required, for messages
   std::vector<std::string> context_;
-  std::string fold_buffer_;  // reused by intern()
+  std::string fold_buffer_;    // reused by intern()
+  std::vector<TermId> stack_;  // items of the lists being built, innermost last
+
+  // ---- prefetching for large initial states --------------------------------------------
+  // Building an atom looks up each of its symbols and then each of its list cells in
+  // tables far larger than the cache, and each lookup waits for the one before. For
+  // a batch of atoms already read, these passes work out which entries the build will
+  // read or fill, and touch them a stage at a time so that the misses overlap. They
+  // only read: what they find is a guess (hashes are not checked against names or
+  // nodes), and the build that follows is unchanged and checks everything itself.
+  std::array<sexpr::Tree, 32> batch_;
+  static constexpr uint32_t kUnknown = UINT32_MAX;
+  struct Element {  // one symbol of an atom of the batch
+    std::string_view name;
+    uint64_t hash;
+    SymbolId symbol = kUnknown;  // its id, if interned already
+    TermId term = kUnknown;      // its constant term, if made already
+  };
+  struct PlannedAtom {
+    uint32_t first = 0, count = 0;  // its elements in elements_
+    bool plain = true;              // only lower-case symbols: predictable
+    uint32_t known_cells = 0;       // cells, innermost first, found in the store
+    TermId outer_known = TermStore::kNil;
+  };
+  std::vector<Element> elements_;
+  std::vector<PlannedAtom> planned_;
+  // Terms and symbols the batch will make, as predicted: small open-addressed maps from
+  // a key to the id it will get, cleared for each batch.
+  struct Predicted {
+    uint64_t key;
+    uint32_t id;
+  };
+  std::array<Predicted, 1024> predicted_{};
+  std::array<uint32_t, 1024> predicted_batch_{};  // the batch that filled each entry
+  uint32_t batch_number_ = 0;
+
+  uint32_t* predicted(uint64_t key, bool* inserted) {
+    std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 54;
+    for (;; i = (i + 1) & (predicted_.size() - 1)) {
+      if (predicted_batch_[i] != batch_number_) {
+        predicted_batch_[i] = batch_number_;
+        predicted_[i] = {key, kUnknown};
+        *inserted = true;
+        return &predicted_[i].id;
+      }
+      if (predicted_[i].key == key) {
+        *inserted = false;
+        return &predicted_[i].id;
+      }
+    }
+  }
+
+  void prefetch_atoms(std::size_t count) {
+    SymbolTable& symbols = terms_.symbols();
+    elements_.clear();
+    planned_.clear();
+    // 1. Hash each symbol and fetch the slot where its lookup starts.
+    for (std::size_t i = 0; i < count; ++i) {
+      PlannedAtom a;
+      a.first = static_cast<uint32_t>(elements_.size());
+      for (NodeRef e : NodeRef(&batch_[i], 1).children_view()) {
+        if (!e.is_symbol()) {
+          a.plain = false;
+          continue;
+        }
+        std::string_view name = e.text();
+        for (char ch : name) a.plain &= !(ch >= 'A' && ch <= 'Z');
+        elements_.push_back({name, SymbolTable::hash(name)});
+        symbols.prefetch_slot(elements_.back().hash);
+      }
+      a.count = static_cast<uint32_t>(elements_.size()) - a.first;
+      planned_.push_back(a);
+    }
+    // 2. Symbol ids; fetch their names and constant terms.
+    for (Element& e : elements_) {
+      e.symbol = symbols.likely_id(e.hash);
+      if (e.symbol == kUnknown) continue;
+      symbols.prefetch_name(e.symbol);
+      terms_.prefetch_symbol(e.symbol);
+    }
+    for (Element& e : elements_)
+      if (e.symbol != kUnknown)
+        if (TermId t = terms_.made_symbol(e.symbol)) e.term = t;
+    // 3. Cells that exist already, innermost first: each level needs the one below.
+    for (uint32_t level = 0;; ++level) {
+      bool any = false;
+      for (PlannedAtom& a : planned_) {
+        if (!a.plain || a.known_cells != level || level >= a.count) continue;
+        TermId head = elements_[a.first + a.count - 1 - level].term;
+        if (head == kUnknown) continue;
+        terms_.prefetch_cons_slot(head, a.outer_known);
+        any = true;
+      }
+      if (!any) break;
+      for (PlannedAtom& a : planned_) {
+        if (!a.plain || a.known_cells != level || level >= a.count) continue;
+        TermId head = elements_[a.first + a.count - 1 - level].term;
+        if (head == kUnknown) continue;
+        TermId cell = terms_.likely_cons(head, a.outer_known);
+        if (cell == kUnknown) continue;
+        a.outer_known = cell;
+        a.known_cells = level + 1;
+      }
+    }
+    // 4. Replay the build's order of creation to predict the ids of new symbols and
+    // terms, and fetch the slots the new cells will be entered in.
+    ++batch_number_;
+    uint32_t next_symbol = static_cast<uint32_t>(symbols.size());
+    uint32_t next_term = static_cast<uint32_t>(terms_.size());
+    for (const PlannedAtom& a : planned_) {
+      if (!a.plain) break;  // beyond this point the ids are unknown
+      for (uint32_t k = a.first; k < a.first + a.count; ++k) {
+        Element& e = elements_[k];
+        bool inserted;
+        if (e.symbol == kUnknown) {  // a new symbol, unless the batch made it already
+          uint32_t* id = predicted(e.hash, &inserted);
+          if (inserted) *id = next_symbol++;
+          e.symbol = *id;
+        }
+        if (e.term == kUnknown) {
+          uint32_t* id = predicted(uint64_t{1} << 63 | e.symbol, &inserted);
+          if (inserted) *id = next_term++;
+          e.term = *id;
+        }
+      }
+      TermId tail = a.outer_known;
+      for (uint32_t level = a.known_cells; level < a.count; ++level) {
+        TermId head = elements_[a.first + a.count - 1 - level].term;
+        bool inserted;
+        uint32_t* id = predicted(uint64_t{head} << 32 | tail, &inserted);
+        if (inserted) {
+          *id = next_term++;
+          terms_.prefetch_cons_slot(head, tail);
+        }
+        tail = *id;
+      }
+    }
+  }
 };
 
 void Builder::domain(const sexpr::Tree& tree) {
@@ -546,7 +712,95 @@ void Builder::problem(const sexpr::Tree& tree) {
   model_.problems.push_back(std::move(p));
 }
 
+bool Builder::problem_streaming(const diag::SourceRef& file) {
+  sexpr::Cursor cursor(file);
+  sexpr::Tree tree;  // one datum at a time
+  const NodeRef datum(&tree, 1);
+  // Reads the next element of a list `depth` deep; false at its ')' or at anything the
+  // tree path must report.
+  auto next_into = [&](sexpr::Tree& into, uint32_t depth) {
+    cursor.skip_blanks();
+    if (cursor.at_end() || cursor.peek() == ')' || cursor.at_lone_dot()) return false;
+    cursor.read(into, depth);
+    return true;
+  };
+  auto next = [&](uint32_t depth) { return next_into(tree, depth); };
+  auto at_close = [&] {
+    cursor.skip_blanks();
+    return !cursor.at_end() && cursor.peek() == ')';
+  };
+
+  cursor.skip_blanks();
+  if (cursor.at_end() || cursor.peek() != '(') return false;
+  Problem p;
+  p.pos = diag::SourcePos{file, cursor.offset()};
+  p.file = file;
+  cursor.step();
+  if (!next(1) || !datum.is_symbol("defproblem")) return false;
+  if (!next(1)) return false;
+  p.name = name_of(datum, "a problem name");
+  if (!next(1)) return false;
+  p.domain_name = name_of(datum, "the domain name");
+  const diag::SourcePos domain_pos = datum.pos();
+  while (!at_close()) {
+    ProblemPart part;
+    part.pos = diag::SourcePos{file, cursor.offset()};
+    if (cursor.at_end() || cursor.at_lone_dot()) return false;
+    if (cursor.peek() == '(') {
+      cursor.step();
+      // About one atom per 16 bytes of text left: room reserved, not memory touched.
+      std::size_t room = (file->text().size() - cursor.offset()) / 16;
+      part.atoms.reserve(room);
+      part.atom_offsets.reserve(room);
+      vars_ = nullptr;
+      ground_where_ = "in an initial state atom";
+      // Atoms are read a batch at a time, so that the table entries they need can be
+      // fetched from memory together rather than one miss after another.
+      std::size_t count;
+      do {
+        for (count = 0; count < batch_.size() && next_into(batch_[count], 2); ++count) {}
+        prefetch_atoms(count);
+        for (std::size_t i = 0; i < count; ++i) {
+          const NodeRef a(&batch_[i], 1);
+          part.atoms.push_back(atom(a, nullptr, "a ground atom"));
+          part.atom_offsets.push_back(a.offset());
+        }
+      } while (count == batch_.size());
+      if (!at_close()) return false;
+      cursor.step();
+    } else {
+      cursor.read(tree, 1);
+      if (!datum.is_nil()) return false;
+    }
+    if (!next(1)) return false;  // each initial state needs its task list
+    ground_where_ = "in a problem's task list";
+    part.tasks = task_tree(datum);
+    p.parts.push_back(std::move(part));
+  }
+  if (p.parts.empty()) return false;
+  cursor.step();
+  cursor.skip_blanks();
+  if (!cursor.at_end()) return false;  // more forms: the tree path says what is wrong
+  if (!model_.domain.name.empty() && p.domain_name != model_.domain.name)
+    sink_.warn(domain_pos, "problem '" + p.name + "' names domain '" + p.domain_name + "', but the domain loaded is '" + model_.domain.name + "'");
+  model_.problems.push_back(std::move(p));
+  return true;
+}
+
 }  // namespace
+
+void build_problem_source(Model& model, const diag::SourceRef& file, diag::DiagnosticSink& sink) {
+  TermStore& terms = *model.terms;
+  const std::size_t term_count = terms.size();
+  const std::size_t symbol_count = terms.symbols().size();
+  try {
+    if (Builder(model, sink).problem_streaming(file)) return;
+  } catch (const InputError&) {
+    // Reported below, by the tree path, with the message and position it always gave.
+  }
+  terms.truncate(term_count, symbol_count);
+  build_problem(model, sexpr::read(file), sink);
+}
 
 void build_domain(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { Builder(model, sink).domain(tree); }
 void build_problem(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { Builder(model, sink).problem(tree); }
