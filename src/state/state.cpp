@@ -38,14 +38,15 @@ uint32_t State::make_slot(TermId atom) {
   for (; n <= kInlineArgs && terms_.kind(rest) == TermKind::CONS; rest = terms_.tail(rest), ++n)
     if (n < kInlineArgs) slot.args[n] = terms_.head(rest);
   if (n <= kInlineArgs && rest == TermStore::kNil) slot.arity = n;
-  slots_.push_back(slot);
   if (slot.pred >= preds_.size()) preds_.resize(slot.pred + 1);
-  links_.resize(links_.size() + kPaths);
+  slot.links = static_cast<uint32_t>(links_.size());
   for (uint32_t p = 0; p < kPaths; ++p) {
     TermId v = term_at_path(terms_, atom, p);
     if (!indexable(terms_, v)) continue;
-    links_[s * kPaths + p].chain = chain_id(slot.pred, p, v, true);
+    slot.paths |= static_cast<uint8_t>(1u << p);
+    links_.push_back(Link{chain_id(slot.pred, p, v, true)});
   }
+  slots_.push_back(slot);
   if (atom >= slot_index_.size()) slot_index_.resize(static_cast<std::size_t>(atom) + atom / 2 + 64, kNoSlot);
   slot_index_[atom] = s;
   if (slot.arity != kNotInline) insert_inline(preds_[slot.pred], s);
@@ -66,13 +67,14 @@ void State::link_tail(uint32_t s) {
   else c.head = s;
   c.tail = s;
   ++c.count;
-  for (uint32_t p = 0; p < kPaths; ++p) {
-    Link& l = links_[s * kPaths + p];
-    if (l.chain == kNoSlot) continue;
+  uint32_t k = x.links;
+  for (uint32_t m = x.paths; m != 0; m &= m - 1, ++k) {
+    uint32_t p = static_cast<uint32_t>(std::countr_zero(m));
+    Link& l = links_[k];
     Chain& ch = chains_[l.chain];
     l.prev = ch.tail;
     l.next = kNoSlot;
-    if (ch.tail != kNoSlot) links_[ch.tail * kPaths + p].next = s;
+    if (ch.tail != kNoSlot) link(ch.tail, p).next = s;
     else ch.head = s;
     ch.tail = s;
     ++ch.count;
@@ -90,13 +92,14 @@ void State::unlink(uint32_t s) {
   if (x.next != kNoSlot) slots_[x.next].prev = x.prev;
   else c.tail = x.prev;
   --c.count;
-  for (uint32_t p = 0; p < kPaths; ++p) {
-    Link& l = links_[s * kPaths + p];
-    if (l.chain == kNoSlot) continue;
+  uint32_t k = x.links;
+  for (uint32_t m = x.paths; m != 0; m &= m - 1, ++k) {
+    uint32_t p = static_cast<uint32_t>(std::countr_zero(m));
+    Link& l = links_[k];
     Chain& ch = chains_[l.chain];
-    if (l.prev != kNoSlot) links_[l.prev * kPaths + p].next = l.next;
+    if (l.prev != kNoSlot) link(l.prev, p).next = l.next;
     else ch.head = l.next;
-    if (l.next != kNoSlot) links_[l.next * kPaths + p].prev = l.prev;
+    if (l.next != kNoSlot) link(l.next, p).prev = l.prev;
     else ch.tail = l.prev;
     --ch.count;
   }
@@ -116,15 +119,17 @@ void State::relink(uint32_t s, uint32_t saved) {
   if (x.next != kNoSlot) slots_[x.next].prev = s;
   else c.tail = s;
   ++c.count;
-  for (uint32_t p = 0; p < kPaths; ++p) {
-    Link& l = links_[s * kPaths + p];
-    if (l.chain == kNoSlot) continue;
-    l.prev = saved_[saved + 2 + 2 * p];
-    l.next = saved_[saved + 3 + 2 * p];
+  uint32_t k = x.links;
+  for (uint32_t m = x.paths; m != 0; m &= m - 1, ++k) {
+    uint32_t p = static_cast<uint32_t>(std::countr_zero(m));
+    Link& l = links_[k];
+    saved += 2;
+    l.prev = saved_[saved];
+    l.next = saved_[saved + 1];
     Chain& ch = chains_[l.chain];
-    if (l.prev != kNoSlot) links_[l.prev * kPaths + p].next = s;
+    if (l.prev != kNoSlot) link(l.prev, p).next = s;
     else ch.head = s;
-    if (l.next != kNoSlot) links_[l.next * kPaths + p].prev = s;
+    if (l.next != kNoSlot) link(l.next, p).prev = s;
     else ch.tail = s;
     ++ch.count;
   }
@@ -147,9 +152,10 @@ bool State::remove(TermId atom) {
   auto saved = static_cast<uint32_t>(saved_.size());
   saved_.push_back(slots_[s].prev);
   saved_.push_back(slots_[s].next);
-  for (uint32_t p = 0; p < kPaths; ++p) {
-    saved_.push_back(links_[s * kPaths + p].prev);
-    saved_.push_back(links_[s * kPaths + p].next);
+  const Slot& x = slots_[s];
+  for (uint32_t k = x.links, end = k + static_cast<uint32_t>(std::popcount(x.paths)); k < end; ++k) {
+    saved_.push_back(links_[k].prev);
+    saved_.push_back(links_[k].next);
   }
   log_.push_back({Change::REMOVED, s, atom, saved});
   unlink(s);

@@ -9,6 +9,7 @@
 // matches a goal gives the same atoms, in the same order, as scanning the predicate.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -50,7 +51,7 @@ public:
   // of the predicate, or an argument path with the constant found there.
   uint32_t first(SymbolId pred, uint32_t path = kPredPath, TermId value = 0) const;
   uint32_t next(uint32_t slot, uint32_t path = kPredPath) const {
-    return path == kPredPath ? slots_[slot].next : links_[slot * kPaths + path].next;
+    return path == kPredPath ? slots_[slot].next : link(slot, path).next;
   }
   uint32_t chain_size(SymbolId pred, uint32_t path = kPredPath, TermId value = 0) const;
   TermId atom_at(uint32_t slot) const { return slots_[slot].atom; }
@@ -85,14 +86,22 @@ private:
     TermId atom;
     SymbolId pred;
     uint32_t prev = kNoSlot, next = kNoSlot;
+    uint32_t links = 0;       // first of its index links in links_, one per bit of `paths`
     uint8_t arity = kNotInline;
     bool present = false;
+    uint8_t paths = 0;        // the argument paths that hold a constant, a bit each
     TermId args[kInlineArgs] = {};
   };
   struct Link {
-    uint32_t chain = kNoSlot;  // index into chains_, or kNoSlot when the path holds no constant
+    uint32_t chain;  // index into chains_
     uint32_t prev = kNoSlot, next = kNoSlot;
   };
+  // The link of slot s on path p (p must be one of its paths). Most atoms have a
+  // constant on one or two paths only, so slots keep just those links.
+  Link& link(uint32_t s, uint32_t p) { return links_[slots_[s].links + std::popcount(slots_[s].paths & ((1u << p) - 1))]; }
+  const Link& link(uint32_t s, uint32_t p) const {
+    return links_[slots_[s].links + std::popcount(slots_[s].paths & ((1u << p) - 1))];
+  }
   struct Chain {
     uint32_t head = kNoSlot, tail = kNoSlot, count = 0;
   };
@@ -115,7 +124,7 @@ private:
 
   const lang::TermStore& terms_;
   BigVector<Slot> slots_;
-  BigVector<Link> links_;              // kPaths per slot
+  BigVector<Link> links_;              // the index links of each slot, in path order
   BigVector<uint32_t> slot_index_;     // atom term id -> slot
   BigVector<Chain> chains_;            // index chains
   // Open-addressing map chain key -> index in chains_ (lookups are on the hot path).
