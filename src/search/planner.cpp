@@ -71,23 +71,26 @@ public:
 
 private:
   enum class Phase : uint8_t { START, NEXT_CANDIDATE, OP_ALT, OP_APPLY, OP_CHILD_DONE, OP_NEXT, M_ALT, M_BRANCH, M_EXPAND, M_CHILD_DONE, M_NEXT };
+  // One per search node, kept while the node may be backtracked into: a long plan
+  // keeps tens of thousands, so the fields are ordered to leave no padding.
   struct Frame {
-    Phase phase = Phase::START;
+    const Precondition* pre = nullptr;
+    logic::Engine::Mark head_mark{}, pre_mark{};
+    TaskNetwork::Mark net_mark{};
+    uint32_t state_mark = 0;
     uint32_t scope = 0;
     uint32_t after = kNone;  // the primitive task just done, when scope is the root
     uint32_t cand_begin = 0, cand_end = 0, cand_idx = 0;
     uint32_t task = 0;
     uint32_t alt = 0;       // index into the operators or methods of the task's name
     uint32_t branch = 0;
-    bool found = false;
     uint32_t frame = 0;     // engine frame of the operator or method
-    logic::Engine::Mark head_mark{}, pre_mark{};
-    uint32_t state_mark = 0;
-    TaskNetwork::Mark net_mark{};
-    const Precondition* pre = nullptr;
     uint32_t nvars = 0;
     uint32_t sol_begin = 0, sol_count = 0, sol_idx = 0;  // collected :sort-by satisfiers
+    Phase phase = Phase::START;
+    bool found = false;
   };
+  static_assert(sizeof(Frame) <= 112);
 
   const std::vector<uint32_t>* operators_of(lang::SymbolId name) const {
     auto it = domain_.operators_by_name.find(name);
