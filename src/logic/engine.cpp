@@ -108,7 +108,7 @@ uint32_t Engine::alloc_frame(uint32_t n) {
 bool Engine::unbound_var(const Deref& d) const { return terms_.kind(d.term) == TermKind::VAR && d.frame != kFreeFrame; }
 uint32_t Engine::cell_of(const Deref& d) const { return d.frame + terms_.node(d.term).a; }
 
-void Engine::set_cell(uint32_t cell, Binding b) {
+[[gnu::always_inline]] inline void Engine::set_cell(uint32_t cell, Binding b) {
   trail_.push_back({cell, cells_[cell]});
   cells_[cell] = b;
 }
@@ -235,14 +235,37 @@ int Engine::flat_ground_check(const FlatPattern& fp, uint32_t frame) {
   return state_.contains(fp.pred, values, fp.arity) ? 1 : 0;
 }
 
-// surely_absent() for a flat goal.
-bool Engine::flat_absent(const FlatPattern& fp, uint32_t frame) {
-  if (fp.axioms) return false;
-  TermId first = fp.arity == 0 ? kUnbound
-                               : flat_value(cells_, fp.args[0].value, fp.args[0].var, frame, [&](TermId t, uint32_t f) { return deref(t, f); },
-                                            [&](TermId t) { return terms_.ground(t); });
-  if (first == kUnbound || first >= (1u << 29)) return state_.chain_size(fp.pred) == 0;
-  return state_.chain_size(fp.pred, 0, first) == 0;
+// The truth of a flat filter goal, (not) (p args...), for the current candidate: 1
+// holds, 0 fails, -1 undecided here (the machine proves it). A goal with a variable
+// still unbound is decided only when no atom can match it: its predicate has no
+// axioms and no atom has its first argument (or it has no atoms at all).
+int Engine::flat_filter(const FlatPattern& fp, uint32_t frame, bool negated) {
+  TermId values[state::State::kInlineArgs];
+  bool ground = true;
+  for (uint32_t i = 0; i < fp.arity; ++i) {
+    values[i] = flat_value(cells_, fp.args[i].value, fp.args[i].var, frame, [&](TermId t, uint32_t f) { return deref(t, f); },
+                           [&](TermId t) { return terms_.ground(t); });
+    if (values[i] == kUnbound) {
+      ground = false;
+      break;
+    }
+  }
+  if (fp.axioms) return -1;
+  if (ground) {
+    ++stats_.atom_checks;
+    return state_.contains(fp.pred, values, fp.arity) != negated ? 1 : 0;
+  }
+  bool absent = fp.arity == 0 || values[0] == kUnbound || values[0] >= (1u << 29) ? state_.chain_size(fp.pred) == 0
+                                                                                  : state_.chain_size(fp.pred, 0, values[0]) == 0;
+  if (!absent) return -1;
+  return negated ? 1 : 0;
+}
+
+uint32_t Engine::filter_code(const Expr& e) {
+  bool negated = e.kind == ExprKind::NOT && e.children[0].kind == ExprKind::ATOM;
+  if (!negated && e.kind != ExprKind::ATOM) return kNoFilter;
+  uint32_t flat = flat_code(negated ? e.children[0].term : e.term);
+  return (flat == kNotFlat ? kFlatNone : flat) | (negated ? kNegated : 0);
 }
 
 // match_slot() for a flat goal against a slot with inline arguments.
@@ -575,51 +598,63 @@ uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {
 // machine: the same test in the same order, without a choicepoint per candidate.
 // Returns the goal to continue with, or kFail when a test rejects the candidate.
 uint32_t Engine::filter_ahead(uint32_t g) {
-  while (g != kDone && g < arena_.size() && arena_[g].kind == GoalKind::EXPR) {
+  while (g != kDone && g < arena_.size()) {
     Goal& goal = arena_[g];
-    const Expr& e = *goal.expr;
-    bool negated = e.kind == ExprKind::NOT && e.children[0].kind == ExprKind::ATOM;
-    if (!negated && e.kind != ExprKind::ATOM) break;
-    TermId pattern = negated ? e.children[0].term : e.term;
-    if (goal.aux == 0) goal.aux = flat_code(pattern);
-    const FlatPattern* fp = goal.aux == kNotFlat ? nullptr : &flat_patterns_[goal.aux - 1];
-    int known = fp ? flat_ground_check(*fp, goal.frame) : ground_check(pattern, goal.frame);
-    // A goal like (on ?x ?y) with ?x bound and no (on x ...) in the state fails here too.
-    if (known == -1 && !negated && (fp ? flat_absent(*fp, goal.frame) : surely_absent(pattern, goal.frame))) return kFail;
-    if (known < 0) break;
-    if ((known == 1) == negated) return kFail;
-    g = arena_[g].next;
+    if (goal.kind != GoalKind::EXPR) break;
+    if (goal.aux == 0) goal.aux = filter_code(*goal.expr);
+    if (goal.aux == kNoFilter) break;
+    bool negated = (goal.aux & kNegated) != 0;
+    uint32_t flat = goal.aux & ~kNegated;
+    int holds;
+    if (flat != kFlatNone) {
+      holds = flat_filter(flat_patterns_[flat - 1], goal.frame, negated);
+    } else {
+      const Expr& e = *goal.expr;
+      TermId pattern = negated ? e.children[0].term : e.term;
+      int known = ground_check(pattern, goal.frame);
+      // A goal like (on ?x ?y) with ?x bound and no (on x ...) in the state fails here too.
+      if (known == -1 && !negated && surely_absent(pattern, goal.frame)) return kFail;
+      holds = known < 0 ? -1 : (known == 1) != negated;
+    }
+    if (holds < 0) break;
+    if (holds == 0) return kFail;
+    g = goal.next;
   }
   return g;
 }
 
 uint32_t Engine::try_state_atoms(uint32_t c) {
-  Choicepoint& cp = choicepoints_[c];
-  uint32_t slot = cp.cursor;
+  // The choicepoint's fields in locals: the loop writes bindings and the trail, and
+  // the compiler could not otherwise keep them in registers.
+  const uint32_t path = choicepoints_[c].path, frame = choicepoints_[c].frame, cont = choicepoints_[c].cont;
+  const uint32_t trail_mark = choicepoints_[c].trail;
+  const TermId pattern = choicepoints_[c].pattern;
+  const uint32_t flat = choicepoints_[c].flat;  // an index: decoding goals may grow flat_patterns_
+  uint32_t slot = choicepoints_[c].cursor;
   while (slot != state::kNoSlot) {
-    uint32_t following = state_.next(slot, cp.path);
+    uint32_t following = state_.next(slot, path);
     // Chains are linked lists through slots spread over memory: ask for the next
     // slot now, so that fetching it overlaps with testing this one.
     state_.prefetch(following);
     ++stats_.atom_checks;
-    bool matched = cp.flat != kNotFlat && state_.inline_arity(slot) >= 0 ? flat_match(flat_patterns_[cp.flat - 1], cp.frame, slot)
-                                                                        : match_slot(cp.pattern, cp.frame, slot);
+    bool matched = flat != kNotFlat && state_.inline_arity(slot) >= 0 ? flat_match(flat_patterns_[flat - 1], frame, slot) : match_slot(pattern, frame, slot);
     if (matched) {
-      uint32_t next = filter_ahead(cp.cont);
+      uint32_t next = filter_ahead(cont);
       if (next != kFail) {
-        cp.cursor = following;
+        choicepoints_[c].cursor = following;
         // The last alternative: drop the choicepoint now, so that deterministic goals
         // leave nothing behind (a long plan would otherwise keep one per step).
-        if (following == state::kNoSlot && !has_axioms(terms_.symbol_of(terms_.head(cp.pattern)))) choicepoints_.pop_back();
+        if (following == state::kNoSlot && !has_axioms(terms_.symbol_of(terms_.head(pattern)))) choicepoints_.pop_back();
         return next;
       }
     }
-    while (trail_.size() > cp.trail) {
+    while (trail_.size() > trail_mark) {
       cells_[trail_.back().cell] = trail_.back().old;
       trail_.pop_back();
     }
     slot = following;
   }
+  Choicepoint& cp = choicepoints_[c];
   cp.kind = CpKind::AXIOM;
   cp.cursor = 0;
   return try_axioms(c);

@@ -145,7 +145,11 @@ private:
   uint32_t flat_code(TermId pattern);  // 1 + index in flat_patterns_, or kNotFlat
   int flat_ground_check(const FlatPattern& fp, uint32_t frame);
   bool flat_match(const FlatPattern& fp, uint32_t frame, uint32_t slot);
-  bool flat_absent(const FlatPattern& fp, uint32_t frame);
+  int flat_filter(const FlatPattern& fp, uint32_t frame, bool negated);
+  // What filter_ahead() needs of a goal, found once and kept in the goal's aux:
+  // kNoFilter, or the flat code of its atom (kFlatNone when not flat) | kNegated.
+  uint32_t filter_code(const Expr& e);
+  static constexpr uint32_t kNoFilter = UINT32_MAX, kNegated = 1u << 31, kFlatNone = kNegated - 1;
   std::vector<uint32_t> flat_index_;  // pattern term id -> flat code, 0 not decoded yet
   std::vector<FlatPattern> flat_patterns_;
   int ground_check(TermId pattern, uint32_t frame);

@@ -213,27 +213,11 @@ uint32_t State::chain_id(SymbolId pred, uint32_t path, TermId value, bool create
   return id;
 }
 
-const State::Chain* State::find_chain(SymbolId pred, uint32_t path, TermId value) const {
-  if (pred >= preds_.size()) return nullptr;
-  if (path == kPredPath) return &preds_[pred].all;
-  if (value >= (1u << 29)) return nullptr;
-  uint32_t id = path == 0 ? preds_[pred].first_arg.find(value) : chain_ids_.find(chain_key(pred, path, value));
-  return id == kNoSlot ? nullptr : &chains_[id];
-}
 
 namespace {
 constexpr uint64_t kEmptyKey = ~0ull;
-std::size_t slot_for(uint64_t key, std::size_t mask) { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask; }
 }  // namespace
 
-uint32_t State::ChainIndex::find(uint64_t key) const {
-  if (keys_.empty()) return kNoSlot;
-  std::size_t mask = keys_.size() - 1;
-  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
-    if (keys_[i] == key) return values_[i];
-    if (keys_[i] == kEmptyKey) return kNoSlot;
-  }
-}
 
 uint32_t State::ChainIndex::insert(uint64_t key, uint32_t value) {
   if ((used_ + 1) * 2 > keys_.size()) grow();
@@ -260,14 +244,6 @@ void State::ChainIndex::grow() {
     if (old_keys[i] != kEmptyKey) insert(old_keys[i], old_values[i]);
 }
 
-uint32_t State::IdMap::find(uint32_t key) const {
-  if (entries_.empty()) return kNoSlot;
-  std::size_t mask = entries_.size() - 1;
-  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
-    if (entries_[i].first == key) return entries_[i].second;
-    if (entries_[i].first == kNoSlot) return kNoSlot;
-  }
-}
 
 void State::IdMap::insert(uint32_t key, uint32_t value) {
   if ((used_ + 1) * 2 > entries_.size()) grow();
@@ -286,31 +262,8 @@ void State::IdMap::grow() {
     if (key != kNoSlot) insert(key, value);
 }
 
-namespace {
-// A plain loop: n is at most kInlineArgs, too short for a call to memcmp.
-bool same_args(const TermId* a, const TermId* b, uint32_t n) {
-  for (uint32_t i = 0; i < n; ++i)
-    if (a[i] != b[i]) return false;
-  return true;
-}
-}  // namespace
 
-uint64_t State::args_hash(const TermId* args, uint32_t n) {
-  uint64_t h = n;
-  for (uint32_t i = 0; i < n; ++i) h = (h ^ args[i]) * 0x9E3779B97F4A7C15ull;
-  return h ^ (h >> 29);
-}
 
-uint32_t State::find_inline(const PredIndex& p, const TermId* args, uint32_t n) const {
-  if (p.atoms.empty()) return kNoSlot;
-  std::size_t mask = p.atoms.size() - 1;
-  for (std::size_t i = args_hash(args, n) & mask;; i = (i + 1) & mask) {
-    uint32_t s = p.atoms[i];
-    if (s == kNoSlot) return kNoSlot;
-    const Slot& x = slots_[s];
-    if (x.arity == n && same_args(args, x.args, n)) return s;
-  }
-}
 
 void State::insert_inline(PredIndex& p, uint32_t slot) {
   if ((p.atoms_used + 1) * 2 > p.atoms.size()) {
@@ -328,21 +281,8 @@ void State::insert_inline(PredIndex& p, uint32_t slot) {
   ++p.atoms_used;
 }
 
-bool State::contains(SymbolId pred, const TermId* args, uint32_t n) const {
-  if (pred >= preds_.size()) return false;
-  uint32_t s = find_inline(preds_[pred], args, n);
-  return s != kNoSlot && slots_[s].present;
-}
 
-uint32_t State::first(SymbolId pred, uint32_t path, TermId value) const {
-  const Chain* c = find_chain(pred, path, value);
-  return c ? c->head : kNoSlot;
-}
 
-uint32_t State::chain_size(SymbolId pred, uint32_t path, TermId value) const {
-  const Chain* c = find_chain(pred, path, value);
-  return c ? c->count : 0;
-}
 
 std::vector<TermId> State::atoms() const {
   std::vector<TermId> out;

@@ -114,6 +114,7 @@ private:
 
   uint32_t slot_of(TermId atom) const { return atom < slot_index_.size() ? slot_index_[atom] : kNoSlot; }
   uint32_t make_slot(TermId atom);
+  static std::size_t slot_for(uint64_t key, std::size_t mask);
   static uint64_t chain_key(SymbolId pred, uint32_t path, TermId value) {
     return (static_cast<uint64_t>(pred) << 32) ^ (static_cast<uint64_t>(path) << 29) ^ value;
   }
@@ -176,5 +177,73 @@ private:
     changed_at_[pred] = ++clock_;
   }
 };
+
+// The lookups of the satisfier's inner loop, defined here so that they inline there.
+
+inline std::size_t State::slot_for(uint64_t key, std::size_t mask) {
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+}
+
+inline uint32_t State::ChainIndex::find(uint64_t key) const {
+  if (keys_.empty()) return kNoSlot;
+  std::size_t mask = keys_.size() - 1;
+  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
+    if (keys_[i] == key) return values_[i];
+    if (keys_[i] == ~0ull) return kNoSlot;
+  }
+}
+
+inline uint32_t State::IdMap::find(uint32_t key) const {
+  if (entries_.empty()) return kNoSlot;
+  std::size_t mask = entries_.size() - 1;
+  for (std::size_t i = slot_for(key, mask);; i = (i + 1) & mask) {
+    if (entries_[i].first == key) return entries_[i].second;
+    if (entries_[i].first == kNoSlot) return kNoSlot;
+  }
+}
+
+inline uint64_t State::args_hash(const TermId* args, uint32_t n) {
+  uint64_t h = n;
+  for (uint32_t i = 0; i < n; ++i) h = (h ^ args[i]) * 0x9E3779B97F4A7C15ull;
+  return h ^ (h >> 29);
+}
+
+inline uint32_t State::find_inline(const PredIndex& p, const TermId* args, uint32_t n) const {
+  if (p.atoms.empty()) return kNoSlot;
+  std::size_t mask = p.atoms.size() - 1;
+  for (std::size_t i = args_hash(args, n) & mask;; i = (i + 1) & mask) {
+    uint32_t s = p.atoms[i];
+    if (s == kNoSlot) return kNoSlot;
+    const Slot& x = slots_[s];
+    if (x.arity != n) continue;
+    bool same = true;  // a plain loop: n is at most kInlineArgs
+    for (uint32_t k = 0; k < n && same; ++k) same = x.args[k] == args[k];
+    if (same) return s;
+  }
+}
+
+inline bool State::contains(SymbolId pred, const TermId* args, uint32_t n) const {
+  if (pred >= preds_.size()) return false;
+  uint32_t s = find_inline(preds_[pred], args, n);
+  return s != kNoSlot && slots_[s].present;
+}
+
+inline const State::Chain* State::find_chain(SymbolId pred, uint32_t path, TermId value) const {
+  if (pred >= preds_.size()) return nullptr;
+  if (path == kPredPath) return &preds_[pred].all;
+  if (value >= (1u << 29)) return nullptr;
+  uint32_t id = path == 0 ? preds_[pred].first_arg.find(value) : chain_ids_.find(chain_key(pred, path, value));
+  return id == kNoSlot ? nullptr : &chains_[id];
+}
+
+inline uint32_t State::first(SymbolId pred, uint32_t path, TermId value) const {
+  const Chain* c = find_chain(pred, path, value);
+  return c ? c->head : kNoSlot;
+}
+
+inline uint32_t State::chain_size(SymbolId pred, uint32_t path, TermId value) const {
+  const Chain* c = find_chain(pred, path, value);
+  return c ? c->count : 0;
+}
 
 }  // namespace chop::state
