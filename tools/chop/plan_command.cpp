@@ -4,6 +4,8 @@
 #include <functional>
 #include <fstream>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -18,6 +20,30 @@
 namespace chop::tool {
 
 namespace {
+
+// Where the text of the plans waits for the header: in memory while it is short (a
+// first plan, a handful of plans), in a temporary file once it grows, so that
+// printing millions of plans does not hold them all.
+class Spool {
+public:
+  void write(const std::string& text) {
+    if (!file_ && memory_.size() + text.size() > kInMemory) file_.reset(std::tmpfile());  // stays in memory if that fails
+    if (file_) std::fwrite(text.data(), 1, text.size(), file_.get());
+    else memory_ += text;
+  }
+  void copy_to(std::FILE* out) {
+    std::fwrite(memory_.data(), 1, memory_.size(), out);
+    if (!file_) return;
+    std::rewind(file_.get());
+    char buf[1 << 16];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, file_.get())) > 0;) std::fwrite(buf, 1, n, out);
+  }
+
+private:
+  static constexpr std::size_t kInMemory = std::size_t{4} << 20;
+  std::string memory_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, std::fclose};
+};
 
 struct PlanArgs {
   std::string domain, problem;
@@ -124,20 +150,17 @@ Command plan_command() {
     search::Planner planner(model, functions);
     search::SearchResult result;
     PriorityRun by_priority;
-    // Plain text is written as plans are found (to a temporary file, since the header
-    // needs the count), so enumerating every plan takes memory for one plan only.
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> spool(nullptr, std::fclose);
+    // Plain text is written out as plans are found (the header needs the count, so it
+    // waits in a spool), and enumerating every plan takes memory for one plan only.
+    std::optional<Spool> spool;
     if (a->format == "text" && !a->priorities.active() && !limits.optimize_cost) {
-      spool.reset(std::tmpfile());
-      if (spool) {
-        limits.keep_plans = false;
-        auto count = std::make_shared<uint64_t>(0);
-        planner.on_plan = [&spool, &model, count](const search::Plan& p) {
-          std::string body = io::jshop2_plan(*model.terms, p, ++*count);
-          std::fwrite(body.data(), 1, body.size(), spool.get());
-          return true;
-        };
-      }
+      spool.emplace();
+      limits.keep_plans = false;
+      auto count = std::make_shared<uint64_t>(0);
+      planner.on_plan = [&spool, &model, count](const search::Plan& p) {
+        spool->write(io::jshop2_plan(*model.terms, p, ++*count));
+        return true;
+      };
     }
     try {
       if (a->priorities.active()) {
@@ -160,9 +183,7 @@ Command plan_command() {
           }
           std::string header = io::jshop2_header(result.plans_found), footer = io::jshop2_footer();
           std::fwrite(header.data(), 1, header.size(), out);
-          std::rewind(spool.get());
-          char buf[1 << 16];
-          for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, spool.get())) > 0;) std::fwrite(buf, 1, n, out);
+          spool->copy_to(out);
           std::fwrite(footer.data(), 1, footer.size(), out);
         }))
       return INPUT_ERROR;
