@@ -80,7 +80,7 @@ private:
     uint32_t state_mark = 0;
     uint32_t scope = 0;
     uint32_t after = kNone;  // the primitive task just done, when scope is the root
-    uint32_t cand_begin = 0, cand_end = 0, cand_idx = 0;
+    uint32_t cand_begin = 0, cand_end = 0, cand_idx = 0;  // pool range, its size, candidates tried
     uint32_t task = 0;
     uint32_t alt = 0;       // index into the operators or methods of the task's name
     uint32_t branch = 0;
@@ -89,6 +89,7 @@ private:
     uint32_t sol_begin = 0, sol_count = 0, sol_idx = 0;  // collected :sort-by satisfiers
     Phase phase = Phase::START;
     bool found = false;
+    bool listed = false;  // the candidates are in the pool (from the second one on)
   };
   static_assert(sizeof(Frame) <= 112);
 
@@ -126,7 +127,11 @@ private:
   const std::function<bool(const Plan&)>& on_plan_;
   TaskNetwork net_;
   state::BigVector<Frame> stack_;
-  std::vector<uint32_t> candidates_;  // candidate pool, frames own ranges of it (LIFO)
+  // Candidate pool: a frame lists its candidates here only when it comes to its second
+  // one, so a search that never backtracks keeps none (an unordered list of n tasks
+  // would otherwise cost n entries a frame). Frames own ranges of it, LIFO.
+  std::vector<uint32_t> candidates_;
+  void list_candidates(const Frame& f);
   std::vector<uint32_t> scratch_;
   std::vector<TermId> solutions_;     // :sort-by satisfier pool (LIFO)
   std::vector<TermId> instantiated_;  // the task terms of the decomposition being made
@@ -170,6 +175,17 @@ bool Search::keep_cheapest(uint32_t part) {
   }
   ++result_.stats.bound_improvements;
   return !on_plan_ || on_plan_(plans[at]);
+}
+
+// Lists a frame's candidates again, on its first backtrack. Everything done below it
+// has been undone by then, so the task network, and with it the list, is as it was
+// when the frame started.
+void Search::list_candidates(const Frame& f) {
+  if (f.after != kNone) net_.first_tasks_after(f.after, scratch_);
+  else net_.first_tasks(f.scope, scratch_);
+  if (scratch_.size() != f.cand_end) throw PlanningError("internal error: a node's candidate tasks changed on backtracking");
+  candidates_.resize(f.cand_begin);  // what lies above belonged to frames that are gone
+  candidates_.insert(candidates_.end(), scratch_.begin(), scratch_.end());
 }
 
 bool Search::out_of_time() {
@@ -396,20 +412,26 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
           ++result_.stats.backtracks;
           break;
         }
-        f.cand_begin = f.cand_idx = static_cast<uint32_t>(candidates_.size());
-        candidates_.insert(candidates_.end(), scratch_.begin(), scratch_.end());
-        f.cand_end = static_cast<uint32_t>(candidates_.size());
+        f.cand_begin = static_cast<uint32_t>(candidates_.size());
+        f.cand_end = static_cast<uint32_t>(scratch_.size());
+        f.cand_idx = 0;
+        f.task = scratch_.front();
         f.phase = Phase::NEXT_CANDIDATE;
         break;
       }
       case Phase::NEXT_CANDIDATE: {
         if (f.cand_idx == f.cand_end) {
-          candidates_.resize(f.cand_begin);
+          if (f.listed) candidates_.resize(f.cand_begin);
           stack_.pop_back();
           ++result_.stats.backtracks;
           break;
         }
-        f.task = candidates_[f.cand_idx++];
+        if (f.cand_idx > 0) {
+          if (!f.listed) list_candidates(f);
+          f.listed = true;
+          f.task = candidates_[f.cand_begin + f.cand_idx];
+        }
+        ++f.cand_idx;
         f.alt = 0;
         if (net_.node(f.task).primitive) {
           f.net_mark = net_.mark();

@@ -40,7 +40,7 @@ public:
   }
 
 private:
-  static constexpr std::size_t kInMemory = std::size_t{4} << 20;
+  static constexpr std::size_t kInMemory = std::size_t{1} << 20;
   std::string memory_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, std::fclose};
 };
