@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace chop::state {
@@ -64,8 +65,42 @@ struct HugePageAllocator {
   bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
 };
 
-// A std::vector for the search's stacks.
+// A std::vector for the search's stacks. Once one outgrows kJumpFrom it goes straight
+// to a huge-page block instead of doubling through the heap: the steps in between
+// would each fault their pages in, and most stacks of a real search get that big.
 template <typename T>
-using BigVector = std::vector<T, HugePageAllocator<T>>;
+class BigVector : public std::vector<T, HugePageAllocator<T>> {
+  using Base = std::vector<T, HugePageAllocator<T>>;
+
+public:
+  using Base::Base;
+  void push_back(const T& v) {
+    make_room(this->size() + 1);
+    Base::push_back(v);
+  }
+  template <typename... Args>
+  T& emplace_back(Args&&... args) {
+    make_room(this->size() + 1);
+    return Base::emplace_back(std::forward<Args>(args)...);
+  }
+  void resize(std::size_t n) {
+    make_room(n);
+    Base::resize(n);
+  }
+  void resize(std::size_t n, const T& v) {
+    make_room(n);
+    Base::resize(n, v);
+  }
+
+private:
+  static constexpr std::size_t kJumpFrom = std::size_t{32} << 10;
+  void make_room(std::size_t n) {
+    if (n <= this->capacity()) return;
+    if constexpr (detail::kHugeFrom != SIZE_MAX) {
+      std::size_t bytes = n * sizeof(T);
+      if (bytes >= kJumpFrom && bytes < detail::kHugeFrom) this->reserve(detail::kHugeFrom / sizeof(T) + 1);
+    }
+  }
+};
 
 }  // namespace chop::state
