@@ -9,6 +9,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -68,6 +69,7 @@ struct HugePageAllocator {
 // A std::vector for the search's stacks. Once one outgrows kJumpFrom it goes straight
 // to a huge-page block instead of doubling through the heap: the steps in between
 // would each fault their pages in, and most stacks of a real search get that big.
+// (push_back, emplace_back and resize are the growing calls the search makes.)
 template <typename T>
 class BigVector : public std::vector<T, HugePageAllocator<T>> {
   using Base = std::vector<T, HugePageAllocator<T>>;
@@ -94,11 +96,13 @@ public:
 
 private:
   static constexpr std::size_t kJumpFrom = std::size_t{32} << 10;
+  // From kJumpFrom on, grow to whole huge pages: the mapping holds them anyway, and
+  // a 2 MiB block then serves every size up to 2 MiB without moving.
   void make_room(std::size_t n) {
     if (n <= this->capacity()) return;
     if constexpr (detail::kHugeFrom != SIZE_MAX) {
-      std::size_t bytes = n * sizeof(T);
-      if (bytes >= kJumpFrom && bytes < detail::kHugeFrom) this->reserve(detail::kHugeFrom / sizeof(T) + 1);
+      std::size_t bytes = std::max(n, 2 * this->capacity()) * sizeof(T);
+      if (n * sizeof(T) >= kJumpFrom) this->reserve(detail::huge_length(bytes) / sizeof(T));
     }
   }
 };
