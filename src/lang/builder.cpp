@@ -515,28 +515,31 @@ private:
   std::string fold_buffer_;    // reused by intern()
   std::vector<TermId> stack_;  // items of the lists being built, innermost last
 
-  // ---- prefetching for large initial states --------------------------------------------
-  // Building an atom looks up each of its symbols and then each of its list cells in
-  // tables far larger than the cache, and each lookup waits for the one before. For
-  // a batch of atoms already read, these passes work out which entries the build will
-  // read or fill, and touch them a stage at a time so that the misses overlap. They
-  // only read: what they find is a guess (hashes are not checked against names or
-  // nodes), and the build that follows is unchanged and checks everything itself.
-  std::array<sexpr::Tree, 32> batch_;
+  // ---- large initial states ------------------------------------------------------------
+  // Most atoms of a large initial state are lists of plain names, such as (on b1 b2).
+  // These are read straight from the text a batch at a time (no tree), and built in
+  // passes over the batch: building an atom looks up each of its names and then each
+  // of its list cells in tables far larger than the cache, and each lookup waits for
+  // the one before. The passes before the build work out which entries the build will
+  // read or fill, and touch them a stage at a time so that the misses overlap. Those
+  // passes only read, and what they find about cells is a guess; the build that
+  // follows makes every symbol and term in the order atom() would, and checks all.
+  static constexpr std::size_t kBatch = 32;
   static constexpr uint32_t kUnknown = UINT32_MAX;
-  struct Element {  // one symbol of an atom of the batch
+  std::vector<sexpr::Cursor::Token> tokens_;  // the names of the batch's atoms
+  struct Element {  // one name of an atom of the batch
     std::string_view name;
     uint64_t hash;
-    SymbolId symbol = kUnknown;  // its id, if interned already
-    TermId term = kUnknown;      // its constant term, if made already
-  };
-  struct PlannedAtom {
-    uint32_t first = 0, count = 0;  // its elements in elements_
-    bool plain = true;              // only lower-case symbols: predictable
-    uint32_t known_cells = 0;       // cells, innermost first, found in the store
-    TermId outer_known = TermStore::kNil;
+    SymbolId symbol;  // its id, if interned already
+    TermId term;      // its constant term, if made already
   };
   std::vector<Element> elements_;
+  struct PlannedAtom {
+    uint32_t first, count;          // its names in tokens_ and elements_
+    uint32_t offset;                // of its '('
+    uint32_t known_cells;           // cells, innermost first, found in the store
+    TermId outer_known;
+  };
   std::vector<PlannedAtom> planned_;
   // Terms and symbols the batch will make, as predicted: small open-addressed maps from
   // a key to the id it will get, cleared for each batch.
@@ -564,33 +567,55 @@ private:
     }
   }
 
-  void prefetch_atoms(std::size_t count) {
-    SymbolTable& symbols = terms_.symbols();
-    elements_.clear();
-    planned_.clear();
-    // 1. Hash each symbol and fetch the slot where its lookup starts.
-    for (std::size_t i = 0; i < count; ++i) {
-      PlannedAtom a;
-      a.first = static_cast<uint32_t>(elements_.size());
-      for (NodeRef e : NodeRef(&batch_[i], 1).children_view()) {
-        if (!e.is_symbol()) {
-          a.plain = false;
-          continue;
-        }
-        std::string_view name = e.text();
-        for (char ch : name) a.plain &= !(ch >= 'A' && ch <= 'Z');
-        elements_.push_back({name, SymbolTable::hash(name)});
-        symbols.prefetch_slot(elements_.back().hash);
-      }
-      a.count = static_cast<uint32_t>(elements_.size()) - a.first;
-      planned_.push_back(a);
+  // Whether the names read from `first` on make a ground atom that atom() would build
+  // without a message: no variable, keyword or nil, and a head that is no operator name.
+  static bool plain_atom(std::string_view text, const sexpr::Cursor::Token* first, const sexpr::Cursor::Token* last) {
+    if (text[first->offset] == '!') return false;
+    for (const auto* t = first; t != last; ++t) {
+      char c = text[t->offset];
+      if (c == '?' || c == ':' || (t->length == 3 && text.substr(t->offset, 3) == "nil")) return false;
     }
-    // 2. Symbol ids; fetch their names and constant terms.
+    return true;
+  }
+
+  // Reads plain atoms at the cursor into the batch, up to kBatch of them; stops before
+  // anything else. Returns the number read.
+  std::size_t read_batch(sexpr::Cursor& cursor, std::string_view text) {
+    tokens_.clear();
+    planned_.clear();
+    while (planned_.size() < kBatch) {
+      cursor.skip_blanks();
+      if (cursor.at_end() || cursor.peek() != '(') break;
+      const uint32_t at = cursor.offset();
+      const std::size_t mark = tokens_.size();
+      bool upper = false;
+      if (!cursor.read_symbol_list(tokens_, upper)) break;
+      if (upper || !plain_atom(text, tokens_.data() + mark, tokens_.data() + tokens_.size())) {
+        tokens_.resize(mark);
+        cursor.seek(at);  // atom() folds the case, or reports the problem
+        break;
+      }
+      planned_.push_back({static_cast<uint32_t>(mark), static_cast<uint32_t>(tokens_.size() - mark), at, 0, TermStore::kNil});
+    }
+    return planned_.size();
+  }
+
+  // Builds the atoms of the batch, as atom() would, onto `part`.
+  void build_batch(std::string_view text, ProblemPart& part) {
+    SymbolTable& symbols = terms_.symbols();
+    elements_.resize(tokens_.size());
+    // 1. Hash each name and fetch the slot where its lookup starts.
+    for (std::size_t k = 0; k < tokens_.size(); ++k) {
+      Element& e = elements_[k];
+      e.name = text.substr(tokens_[k].offset, tokens_[k].length);
+      e.hash = SymbolTable::hash(e.name);
+      symbols.prefetch_slot(e.hash);
+    }
+    // 2. Symbol ids; fetch their constant terms.
     for (Element& e : elements_) {
-      e.symbol = symbols.likely_id(e.hash);
-      if (e.symbol == kUnknown) continue;
-      symbols.prefetch_name(e.symbol);
-      terms_.prefetch_symbol(e.symbol);
+      e.symbol = symbols.find(e.name, e.hash);
+      e.term = kUnknown;
+      if (e.symbol != kUnknown) terms_.prefetch_symbol(e.symbol);
     }
     for (Element& e : elements_)
       if (e.symbol != kUnknown)
@@ -599,7 +624,7 @@ private:
     for (uint32_t level = 0;; ++level) {
       bool any = false;
       for (PlannedAtom& a : planned_) {
-        if (!a.plain || a.known_cells != level || level >= a.count) continue;
+        if (a.known_cells != level || level >= a.count) continue;
         TermId head = elements_[a.first + a.count - 1 - level].term;
         if (head == kUnknown) continue;
         terms_.prefetch_cons_slot(head, a.outer_known);
@@ -607,7 +632,7 @@ private:
       }
       if (!any) break;
       for (PlannedAtom& a : planned_) {
-        if (!a.plain || a.known_cells != level || level >= a.count) continue;
+        if (a.known_cells != level || level >= a.count) continue;
         TermId head = elements_[a.first + a.count - 1 - level].term;
         if (head == kUnknown) continue;
         TermId cell = terms_.likely_cons(head, a.outer_known);
@@ -622,24 +647,28 @@ private:
     uint32_t next_symbol = static_cast<uint32_t>(symbols.size());
     uint32_t next_term = static_cast<uint32_t>(terms_.size());
     for (const PlannedAtom& a : planned_) {
-      if (!a.plain) break;  // beyond this point the ids are unknown
-      for (uint32_t k = a.first; k < a.first + a.count; ++k) {
-        Element& e = elements_[k];
+      std::array<TermId, 16> guessed;
+      for (uint32_t k = 0; k < a.count; ++k) {
+        Element& e = elements_[a.first + k];
         bool inserted;
-        if (e.symbol == kUnknown) {  // a new symbol, unless the batch made it already
+        SymbolId s = e.symbol;
+        if (s == kUnknown) {  // a new symbol, unless the batch made it already
           uint32_t* id = predicted(e.hash, &inserted);
           if (inserted) *id = next_symbol++;
-          e.symbol = *id;
+          s = *id;
         }
-        if (e.term == kUnknown) {
-          uint32_t* id = predicted(uint64_t{1} << 63 | e.symbol, &inserted);
+        TermId t = e.term;
+        if (t == kUnknown) {
+          uint32_t* id = predicted(uint64_t{1} << 63 | s, &inserted);
           if (inserted) *id = next_term++;
-          e.term = *id;
+          t = *id;
         }
+        if (k < guessed.size()) guessed[k] = t;
       }
+      if (a.count > guessed.size()) continue;
       TermId tail = a.outer_known;
       for (uint32_t level = a.known_cells; level < a.count; ++level) {
-        TermId head = elements_[a.first + a.count - 1 - level].term;
+        TermId head = guessed[a.count - 1 - level];
         bool inserted;
         uint32_t* id = predicted(uint64_t{head} << 32 | tail, &inserted);
         if (inserted) {
@@ -648,6 +677,18 @@ private:
         }
         tail = *id;
       }
+    }
+    // 5. The build: the names of each atom in order, each interned and made a
+    // constant, then the atom's cells, innermost first (as atom() and term() do).
+    for (const PlannedAtom& a : planned_) {
+      std::size_t mark = stack_.size();
+      for (uint32_t k = a.first; k < a.first + a.count; ++k) {
+        const Element& e = elements_[k];
+        SymbolId s = e.symbol != kUnknown ? e.symbol : symbols.intern(e.name, e.hash);
+        stack_.push_back(e.term != kUnknown ? e.term : terms_.symbol(s));
+      }
+      part.atoms.push_back(list_from(mark));
+      part.atom_offsets.push_back(a.offset);
     }
   }
 };
@@ -754,18 +795,17 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
       part.atom_offsets.reserve(room);
       vars_ = nullptr;
       ground_where_ = "in an initial state atom";
-      // Atoms are read a batch at a time, so that the table entries they need can be
-      // fetched from memory together rather than one miss after another.
-      std::size_t count;
-      do {
-        for (count = 0; count < batch_.size() && next_into(batch_[count], 2); ++count) {}
-        prefetch_atoms(count);
-        for (std::size_t i = 0; i < count; ++i) {
-          const NodeRef a(&batch_[i], 1);
-          part.atoms.push_back(atom(a, nullptr, "a ground atom"));
-          part.atom_offsets.push_back(a.offset());
+      const std::string_view text = file->text();
+      for (;;) {
+        if (read_batch(cursor, text) > 0) {
+          build_batch(text, part);
+          continue;
         }
-      } while (count == batch_.size());
+        // Anything but a plain atom (or the state's end) goes the general way.
+        if (!next(2)) break;
+        part.atoms.push_back(atom(datum, nullptr, "a ground atom"));
+        part.atom_offsets.push_back(datum.offset());
+      }
       if (!at_close()) return false;
       cursor.step();
     } else {

@@ -64,55 +64,92 @@ void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_
 
 }  // namespace
 
-SymbolId SymbolTable::intern(std::string_view name) {
+namespace {
+
+// The bytes of a name of at most 8 bytes as a zero-padded little-endian word, read
+// with loads that stay inside the name (it may end a file mapping).
+uint64_t short_key(const char* p, std::size_t len) {
+  auto byte = [&](std::size_t i) { return static_cast<uint64_t>(static_cast<unsigned char>(p[i])) << (8 * i); };
+  if (len >= 4) {
+    uint32_t lo, hi;
+    std::memcpy(&lo, p, 4);
+    std::memcpy(&hi, p + len - 4, 4);
+    // The two loads overlap for len < 8; the overlapping bytes land where they belong.
+    return uint64_t{lo} | uint64_t{hi} << (8 * (len - 4));
+  }
+  if (len == 0) return 0;
+  return byte(0) | byte(len / 2) | byte(len - 1);
+}
+
+uint64_t mix(uint64_t h) {
+  h = (h ^ (h >> 31)) * 0xBF58476D1CE4E5B9ull;
+  h = (h ^ (h >> 29)) * 0x94D049BB133111EBull;
+  return h ^ (h >> 32);
+}
+
+}  // namespace
+
+uint64_t SymbolTable::hash(std::string_view name) {
+  if (name.size() <= 8) return mix(short_key(name.data(), name.size()) ^ (name.size() + 1) * 0x9E3779B97F4A7C15ull);
+  return name_hash(name);
+}
+
+SymbolTable::Slot SymbolTable::key_of(std::string_view name, uint64_t hash) {
+  if (name.size() <= 8) return {short_key(name.data(), name.size()), 0, static_cast<uint32_t>(name.size())};
+  return {hash, 0, kLongTag};
+}
+
+SymbolId SymbolTable::intern(std::string_view name, uint64_t h) {
   if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
-  uint64_t h = name_hash(name);
+  const Slot key = key_of(name, h);
   std::size_t n = slots_.size();
   for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
-    uint64_t slot = slots_[i];
-    if (slot == 0) {
+    Slot& slot = slots_[i];
+    if (slot.id1 == 0) {
       auto id = static_cast<SymbolId>(names_.size());
       names_.emplace_back(name);
-      slots_[i] = slot_of(h, id);
+      slot = key;
+      slot.id1 = id + 1;
       return id;
     }
-    if (slot_matches(slot, h) && names_[slot_id(slot)] == name) return slot_id(slot);
+    if (matches(slot, key, name)) return slot.id1 - 1;
   }
 }
 
-SymbolId SymbolTable::find(std::string_view name) const {
+SymbolId SymbolTable::find(std::string_view name, uint64_t h) const {
   if (slots_.empty()) return UINT32_MAX;
-  uint64_t h = name_hash(name);
+  const Slot key = key_of(name, h);
   std::size_t n = slots_.size();
   for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
-    uint64_t slot = slots_[i];
-    if (slot == 0) return UINT32_MAX;
-    if (slot_matches(slot, h) && names_[slot_id(slot)] == name) return slot_id(slot);
+    const Slot& slot = slots_[i];
+    if (slot.id1 == 0) return UINT32_MAX;
+    if (matches(slot, key, name)) return slot.id1 - 1;
   }
 }
 
 void SymbolTable::rebuild(std::size_t slot_count) {
-  fill_index(slots_, slot_count, names_.size(), [&](std::size_t id) { return name_hash(names_[id]); });
+  MappedArray<Slot> fresh;
+  fresh.resize_zeroed(slot_count);
+  for (std::size_t id = 0; id < names_.size(); ++id) {
+    const std::string& name = names_[id];
+    uint64_t h = hash(name);
+    std::size_t i = first_slot(h, slot_count);
+    while (fresh[i].id1 != 0)
+      if (++i == slot_count) i = 0;
+    fresh[i] = key_of(name, h);
+    fresh[i].id1 = static_cast<uint32_t>(id + 1);
+  }
+  slots_ = std::move(fresh);
 }
 
-uint64_t SymbolTable::hash(std::string_view name) { return name_hash(name); }
+void SymbolTable::reserve(std::size_t n) {
+  std::size_t want = slots_.empty() ? 256 : slots_.size();
+  while (too_full(names_.size() + n, want)) want *= 2;
+  if (want != slots_.size()) rebuild(want);
+}
 
 void SymbolTable::prefetch_slot(uint64_t hash) const {
   if (!slots_.empty()) __builtin_prefetch(&slots_[first_slot(hash, slots_.size())]);
-}
-
-SymbolId SymbolTable::likely_id(uint64_t hash) const {
-  std::size_t n = slots_.size();
-  if (n == 0) return UINT32_MAX;
-  for (std::size_t i = first_slot(hash, n);; i = i + 1 == n ? 0 : i + 1) {
-    uint64_t slot = slots_[i];
-    if (slot == 0) return UINT32_MAX;
-    if (slot_matches(slot, hash)) return slot_id(slot);
-  }
-}
-
-void SymbolTable::prefetch_name(SymbolId id) const {
-  if (id < names_.size()) __builtin_prefetch(&names_[id]);
 }
 
 void SymbolTable::truncate(std::size_t size) {
@@ -163,7 +200,8 @@ double TermStore::number_of(TermId t) const {
   return v;
 }
 
-uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
+// Inlined: every term made or looked up hashes its node once.
+__attribute__((always_inline)) inline uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
   uint64_t h = (static_cast<uint64_t>(a) << 32 | b) * 0x9E3779B97F4A7C15ull;
   h ^= (static_cast<uint64_t>(kind) + 1) * 0xC2B2AE3D27D4EB4Full;
   h ^= h >> 29;

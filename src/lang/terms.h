@@ -18,28 +18,42 @@ using TermId = uint32_t;
 
 class SymbolTable {
 public:
-  SymbolId intern(std::string_view name);
+  SymbolId intern(std::string_view name) { return intern(name, hash(name)); }
+  // As intern(), with `hash` = hash(name) already computed by the caller.
+  SymbolId intern(std::string_view name, uint64_t hash);
   // Returns UINT32_MAX when the name was never interned.
-  SymbolId find(std::string_view name) const;
+  SymbolId find(std::string_view name) const { return find(name, hash(name)); }
+  SymbolId find(std::string_view name, uint64_t hash) const;
   const std::string& name(SymbolId id) const { return names_[id]; }
   std::size_t size() const { return names_.size(); }
   // Forgets every symbol from `size` on (see TermStore::truncate).
   void truncate(std::size_t size);
+  // Makes room for about `n` more names without regrowing the table.
+  void reserve(std::size_t n);
 
-  // Hints for a reader about to intern many names: they only read, and bring into
-  // the cache what intern() will look at (see the builder's prefetching).
   static uint64_t hash(std::string_view name);
+  // A read-only hint for a reader about to intern many names: brings into the cache
+  // the slot where the lookup of a name with this hash starts.
   void prefetch_slot(uint64_t hash) const;
-  // The id in the first slot whose hash matches, names not compared; UINT32_MAX if none.
-  SymbolId likely_id(uint64_t hash) const;
-  void prefetch_name(SymbolId id) const;
+
+  // A slot of the index: names of up to 8 bytes are kept in the slot itself, so that
+  // the lookup of a short name (most names of a large problem) reads the slot and
+  // nothing else. A longer name is kept as its hash, and compared on a match.
+  struct Slot {
+    uint64_t key;  // short: the name's bytes, zero-padded; long: its hash
+    uint32_t id1;  // the symbol id plus one; 0 marks a free slot
+    uint32_t tag;  // short: the name's length; long: kLongTag
+  };
 
 private:
+  static constexpr uint32_t kLongTag = 0xFFFFFFFFu;
+  static Slot key_of(std::string_view name, uint64_t hash);
+  bool matches(const Slot& slot, const Slot& key, std::string_view name) const {
+    return slot.key == key.key && slot.tag == key.tag && (key.tag != kLongTag || names_[slot.id1 - 1] == name);
+  }
   void rebuild(std::size_t slot_count);
   std::deque<std::string> names_;  // a deque: names keep their address as it grows
-  // Open addressing over symbol ids. A slot holds the upper half of the name's hash
-  // beside the id, so a probe compares names only when the hashes agree; 0 is free.
-  MappedArray<uint64_t> slots_;
+  MappedArray<Slot> slots_;        // open addressing, linear probing
 };
 
 enum class TermKind : uint8_t {

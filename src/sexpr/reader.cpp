@@ -104,7 +104,7 @@ std::vector<NodeRef> Tree::forms() const { return NodeRef(this, 0).children(); }
 namespace {
 
 // Byte classes, as the "C" locale has them (the reader never depends on a locale).
-enum : uint8_t { kSpace = 1, kDelimiter = 2, kSymbolChar = 4, kDigit = 8 };
+enum : uint8_t { kSpace = 1, kDelimiter = 2, kSymbolChar = 4, kDigit = 8, kUpper = 16 };
 
 constexpr std::array<uint8_t, 256> make_classes() {
   std::array<uint8_t, 256> t{};
@@ -112,7 +112,7 @@ constexpr std::array<uint8_t, 256> make_classes() {
   for (unsigned char c : {'(', ')', ';'}) t[c] = kDelimiter;
   for (int c = '0'; c <= '9'; ++c) t[c] = kSymbolChar | kDigit;
   for (int c = 'a'; c <= 'z'; ++c) t[c] = kSymbolChar;
-  for (int c = 'A'; c <= 'Z'; ++c) t[c] = kSymbolChar;
+  for (int c = 'A'; c <= 'Z'; ++c) t[c] = kSymbolChar | kUpper;
   for (unsigned char c : {'-', '_', '?', '!', ':', '<', '>', '=', '*', '/', '+', '^', '.', '&', '$', '%', '~'}) t[c] = kSymbolChar;
   return t;
 }
@@ -303,6 +303,42 @@ char Cursor::peek() const { return reader_->text()[offset_]; }
 bool Cursor::at_lone_dot() const {
   std::string_view text = reader_->text();
   return offset_ < text.size() && text[offset_] == '.' && (offset_ + 1 == text.size() || is_delimiter(text[offset_ + 1]));
+}
+
+bool Cursor::read_symbol_list(std::vector<Token>& out, bool& upper) {
+  const std::string_view text = reader_->text();
+  const std::size_t n = text.size();
+  const auto cls = [&](std::size_t i) { return kClasses[static_cast<unsigned char>(text[i])]; };
+  std::size_t i = offset_;
+  if (i >= n || text[i] != '(') return false;
+  ++i;
+  const std::size_t mark = out.size();
+  uint8_t any = 0;
+  for (;;) {
+    while (i < n && (cls(i) & kSpace)) ++i;
+    if (i >= n) break;
+    if (text[i] == ')') {
+      if (out.size() == mark) break;  // '()': not an atom's shape
+      upper = any & kUpper;
+      offset_ = static_cast<uint32_t>(i + 1);
+      return true;
+    }
+    // A token runs to the next delimiter; it is a symbol when every byte is a
+    // symbol character and it neither looks like a number nor is a lone '.'.
+    const std::size_t start = i;
+    uint8_t all = kSymbolChar;
+    for (; i < n; ++i) {
+      uint8_t k = cls(i);
+      if (k & kDelimiter) break;
+      all &= k;
+      any |= k;
+    }
+    std::string_view tok = text.substr(start, i - start);
+    if (!(all & kSymbolChar) || tok.empty() || tok == "." || looks_numeric(tok)) break;
+    out.push_back({static_cast<uint32_t>(start), static_cast<uint32_t>(tok.size())});
+  }
+  out.resize(mark);
+  return false;
 }
 
 void Cursor::read(Tree& into, uint32_t depth) { offset_ = static_cast<uint32_t>(reader_->datum(into, offset_, depth)); }
