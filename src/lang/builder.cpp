@@ -660,7 +660,10 @@ private:
         TermId t = e.term;
         if (t == kUnknown) {
           uint32_t* id = predicted(uint64_t{1} << 63 | s, &inserted);
-          if (inserted) *id = next_term++;
+          if (inserted) {
+            *id = next_term++;
+            terms_.prefetch_symbol_slot(s);
+          }
           t = *id;
         }
         if (k < guessed.size()) guessed[k] = t;
@@ -793,6 +796,13 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
       std::size_t room = (file->text().size() - cursor.offset()) / 16;
       part.atoms.reserve(room);
       part.atom_offsets.reserve(room);
+      // The store's tables are sized once for what the rest of the text is likely to
+      // hold, a term per 16 bytes and a new name per 64 (a generated blocks problem
+      // has one per 10 and one per 67): regrowing a table of millions of entries
+      // rehashes them all and holds two copies for a moment. An estimate too high
+      // costs table memory, one too low a regrowth.
+      terms_.reserve(room);
+      terms_.symbols().reserve(room / 4);
       vars_ = nullptr;
       ground_where_ = "in an initial state atom";
       const std::string_view text = file->text();

@@ -217,6 +217,10 @@ void TermStore::prefetch_cons_slot(TermId head, TermId tail) const {
   __builtin_prefetch(&index_[first_slot(hash_of(TermKind::CONS, head, tail), index_.size())]);
 }
 
+void TermStore::prefetch_symbol_slot(SymbolId s) const {
+  __builtin_prefetch(&index_[first_slot(hash_of(TermKind::SYMBOL, s, 0), index_.size())]);
+}
+
 TermId TermStore::likely_cons(TermId head, TermId tail) const {
   uint64_t h = hash_of(TermKind::CONS, head, tail);
   std::size_t n = index_.size();

@@ -104,6 +104,7 @@ public:
   void prefetch_symbol(SymbolId s) const;
   TermId made_symbol(SymbolId s) const { return s < symbol_terms_.size() ? symbol_terms_[s] : 0; }  // 0: not made yet
   void prefetch_cons_slot(TermId head, TermId tail) const;
+  void prefetch_symbol_slot(SymbolId s) const;  // where symbol(s) would enter a new term
   // The id in the first slot whose hash matches (head . tail), nodes not compared;
   // UINT32_MAX if none. Brings that node into the cache.
   TermId likely_cons(TermId head, TermId tail) const;
