@@ -15,6 +15,15 @@ SourceFile::~SourceFile() {
   if (mapping_.data) munmap(const_cast<char*>(mapping_.data), mapping_.size);
 }
 
+void SourceFile::release(std::size_t begin, std::size_t end) const {
+  if (!mapping_.data) return;
+  const std::size_t page = 4096;
+  // The mapping starts on a page boundary; only pages wholly inside the range go.
+  begin = (begin + page - 1) / page * page;
+  end = std::min(end, mapping_.size) / page * page;
+  if (begin < end) madvise(const_cast<char*>(mapping_.data) + begin, end - begin, MADV_DONTNEED);
+}
+
 const std::vector<uint32_t>& SourceFile::line_starts() const {
   std::call_once(lines_once_, [this] {
     line_starts_.push_back(0);

@@ -36,6 +36,11 @@ public:
   };
   LineCol line_col(uint32_t offset) const;
 
+  // Says that the text in [begin, end) will not be read again soon (a reader streaming
+  // through a large file). A mapped file gives back the memory of the pages wholly
+  // inside; the text stays the same, and a later read brings them back from the file.
+  void release(std::size_t begin, std::size_t end) const;
+
   // The text of a 1-based line, without its newline.
   std::string_view line_text(uint32_t line) const;
 

@@ -517,55 +517,16 @@ private:
 
   // ---- large initial states ------------------------------------------------------------
   // Most atoms of a large initial state are lists of plain names, such as (on b1 b2).
-  // These are read straight from the text a batch at a time (no tree), and built in
-  // passes over the batch: building an atom looks up each of its names and then each
-  // of its list cells in tables far larger than the cache, and each lookup waits for
-  // the one before. The passes before the build work out which entries the build will
-  // read or fill, and touch them a stage at a time so that the misses overlap. Those
-  // passes only read, and what they find about cells is a guess; the build that
-  // follows makes every symbol and term in the order atom() would, and checks all.
+  // These are read straight from the text a batch at a time (no tree), and the term
+  // store builds a batch's atoms together, the table lookups of all of them overlapping
+  // (see TermStore::ground_name_lists), with every symbol and term made in the order
+  // atom() would make them.
   static constexpr std::size_t kBatch = 32;
-  static constexpr uint32_t kUnknown = UINT32_MAX;
   std::vector<sexpr::Cursor::Token> tokens_;  // the names of the batch's atoms
-  struct Element {  // one name of an atom of the batch
-    std::string_view name;
-    uint64_t hash;
-    SymbolId symbol;  // its id, if interned already
-    TermId term;      // its constant term, if made already
-  };
-  std::vector<Element> elements_;
-  struct PlannedAtom {
-    uint32_t first, count;          // its names in tokens_ and elements_
-    uint32_t offset;                // of its '('
-    uint32_t known_cells;           // cells, innermost first, found in the store
-    TermId outer_known;
-  };
-  std::vector<PlannedAtom> planned_;
-  // Terms and symbols the batch will make, as predicted: small open-addressed maps from
-  // a key to the id it will get, cleared for each batch.
-  struct Predicted {
-    uint64_t key;
-    uint32_t id;
-  };
-  std::array<Predicted, 1024> predicted_{};
-  std::array<uint32_t, 1024> predicted_batch_{};  // the batch that filled each entry
-  uint32_t batch_number_ = 0;
-
-  uint32_t* predicted(uint64_t key, bool* inserted) {
-    std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 54;
-    for (;; i = (i + 1) & (predicted_.size() - 1)) {
-      if (predicted_batch_[i] != batch_number_) {
-        predicted_batch_[i] = batch_number_;
-        predicted_[i] = {key, kUnknown};
-        *inserted = true;
-        return &predicted_[i].id;
-      }
-      if (predicted_[i].key == key) {
-        *inserted = false;
-        return &predicted_[i].id;
-      }
-    }
-  }
+  std::vector<std::string_view> names_;
+  std::vector<uint32_t> lengths_;              // names per atom
+  std::vector<uint32_t> offsets_;              // of each atom's '('
+  std::vector<TermId> built_;
 
   // Whether the names read from `first` on make a ground atom that atom() would build
   // without a message: no variable, keyword or nil, and a head that is no operator name.
@@ -582,8 +543,9 @@ private:
   // anything else. Returns the number read.
   std::size_t read_batch(sexpr::Cursor& cursor, std::string_view text) {
     tokens_.clear();
-    planned_.clear();
-    while (planned_.size() < kBatch) {
+    lengths_.clear();
+    offsets_.clear();
+    while (lengths_.size() < kBatch) {
       cursor.skip_blanks();
       if (cursor.at_end() || cursor.peek() != '(') break;
       const uint32_t at = cursor.offset();
@@ -595,104 +557,20 @@ private:
         cursor.seek(at);  // atom() folds the case, or reports the problem
         break;
       }
-      planned_.push_back({static_cast<uint32_t>(mark), static_cast<uint32_t>(tokens_.size() - mark), at, 0, TermStore::kNil});
+      lengths_.push_back(static_cast<uint32_t>(tokens_.size() - mark));
+      offsets_.push_back(at);
     }
-    return planned_.size();
+    return lengths_.size();
   }
 
-  // Builds the atoms of the batch, as atom() would, onto `part`.
+  // Builds the atoms of the batch onto `part`.
   void build_batch(std::string_view text, ProblemPart& part) {
-    SymbolTable& symbols = terms_.symbols();
-    elements_.resize(tokens_.size());
-    // 1. Hash each name and fetch the slot where its lookup starts.
-    for (std::size_t k = 0; k < tokens_.size(); ++k) {
-      Element& e = elements_[k];
-      e.name = text.substr(tokens_[k].offset, tokens_[k].length);
-      e.hash = SymbolTable::hash(e.name);
-      symbols.prefetch_slot(e.hash);
-    }
-    // 2. Symbol ids; fetch their constant terms.
-    for (Element& e : elements_) {
-      e.symbol = symbols.find(e.name, e.hash);
-      e.term = kUnknown;
-      if (e.symbol != kUnknown) terms_.prefetch_symbol(e.symbol);
-    }
-    for (Element& e : elements_)
-      if (e.symbol != kUnknown)
-        if (TermId t = terms_.made_symbol(e.symbol)) e.term = t;
-    // 3. Cells that exist already, innermost first: each level needs the one below.
-    for (uint32_t level = 0;; ++level) {
-      bool any = false;
-      for (PlannedAtom& a : planned_) {
-        if (a.known_cells != level || level >= a.count) continue;
-        TermId head = elements_[a.first + a.count - 1 - level].term;
-        if (head == kUnknown) continue;
-        terms_.prefetch_cons_slot(head, a.outer_known);
-        any = true;
-      }
-      if (!any) break;
-      for (PlannedAtom& a : planned_) {
-        if (a.known_cells != level || level >= a.count) continue;
-        TermId head = elements_[a.first + a.count - 1 - level].term;
-        if (head == kUnknown) continue;
-        TermId cell = terms_.likely_cons(head, a.outer_known);
-        if (cell == kUnknown) continue;
-        a.outer_known = cell;
-        a.known_cells = level + 1;
-      }
-    }
-    // 4. Replay the build's order of creation to predict the ids of new symbols and
-    // terms, and fetch the slots the new cells will be entered in.
-    ++batch_number_;
-    uint32_t next_symbol = static_cast<uint32_t>(symbols.size());
-    uint32_t next_term = static_cast<uint32_t>(terms_.size());
-    for (const PlannedAtom& a : planned_) {
-      std::array<TermId, 16> guessed;
-      for (uint32_t k = 0; k < a.count; ++k) {
-        Element& e = elements_[a.first + k];
-        bool inserted;
-        SymbolId s = e.symbol;
-        if (s == kUnknown) {  // a new symbol, unless the batch made it already
-          uint32_t* id = predicted(e.hash, &inserted);
-          if (inserted) *id = next_symbol++;
-          s = *id;
-        }
-        TermId t = e.term;
-        if (t == kUnknown) {
-          uint32_t* id = predicted(uint64_t{1} << 63 | s, &inserted);
-          if (inserted) {
-            *id = next_term++;
-            terms_.prefetch_symbol_slot(s);
-          }
-          t = *id;
-        }
-        if (k < guessed.size()) guessed[k] = t;
-      }
-      if (a.count > guessed.size()) continue;
-      TermId tail = a.outer_known;
-      for (uint32_t level = a.known_cells; level < a.count; ++level) {
-        TermId head = guessed[a.count - 1 - level];
-        bool inserted;
-        uint32_t* id = predicted(uint64_t{head} << 32 | tail, &inserted);
-        if (inserted) {
-          *id = next_term++;
-          terms_.prefetch_cons_slot(head, tail);
-        }
-        tail = *id;
-      }
-    }
-    // 5. The build: the names of each atom in order, each interned and made a
-    // constant, then the atom's cells, innermost first (as atom() and term() do).
-    for (const PlannedAtom& a : planned_) {
-      std::size_t mark = stack_.size();
-      for (uint32_t k = a.first; k < a.first + a.count; ++k) {
-        const Element& e = elements_[k];
-        SymbolId s = e.symbol != kUnknown ? e.symbol : symbols.intern(e.name, e.hash);
-        stack_.push_back(e.term != kUnknown ? e.term : terms_.symbol(s));
-      }
-      part.atoms.push_back(list_from(mark));
-      part.atom_offsets.push_back(a.offset);
-    }
+    names_.clear();
+    for (const auto& t : tokens_) names_.push_back(text.substr(t.offset, t.length));
+    built_.resize(lengths_.size());
+    terms_.ground_name_lists(names_.data(), lengths_.data(), lengths_.size(), built_.data());
+    part.atoms.insert(part.atoms.end(), built_.begin(), built_.end());
+    part.atom_offsets.insert(part.atom_offsets.end(), offsets_.begin(), offsets_.end());
   }
 };
 
@@ -797,18 +675,27 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
       part.atoms.reserve(room);
       part.atom_offsets.reserve(room);
       // The store's tables are sized once for what the rest of the text is likely to
-      // hold, a term per 16 bytes and a new name per 64 (a generated blocks problem
-      // has one per 10 and one per 67): regrowing a table of millions of entries
-      // rehashes them all and holds two copies for a moment. An estimate too high
-      // costs table memory, one too low a regrowth.
-      terms_.reserve(room);
-      terms_.symbols().reserve(room / 4);
+      // hold, a term per 8 bytes and a new name per 48 (a generated blocks problem
+      // has one per 9 to 10 and one per 60 to 70): regrowing a table of millions of
+      // entries rehashes them all and holds two copies for a moment. An estimate too
+      // high costs table memory, one too low a regrowth.
+      const std::size_t left = file->text().size() - cursor.offset();
+      terms_.reserve(left / 8);
+      terms_.symbols().reserve(left / 48);
       vars_ = nullptr;
       ground_where_ = "in an initial state atom";
       const std::string_view text = file->text();
+      // The text of the atoms built is not needed again (a message would read it
+      // back): a large file gives its memory back as the reading goes.
+      std::size_t released = cursor.offset();
+      constexpr std::size_t kReleaseStep = 8u << 20;
       for (;;) {
         if (read_batch(cursor, text) > 0) {
           build_batch(text, part);
+          if (cursor.offset() - released >= kReleaseStep) {
+            file->release(released, cursor.offset());
+            released = cursor.offset();
+          }
           continue;
         }
         // Anything but a plain atom (or the state's end) goes the general way.

@@ -1,5 +1,6 @@
 #include "lang/terms.h"
 
+#include <array>
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -36,6 +37,13 @@ std::size_t first_slot(uint64_t hash, std::size_t size) { return static_cast<std
 // Tables grow past three quarters full: a probe scans adjacent slots and compares
 // keys only on equal hashes, so a fuller table costs little and saves memory.
 bool too_full(std::size_t used, std::size_t slots) { return used * 4 >= slots * 3; }
+
+// Room for `used` entries, sized to fit rather than to a power of two: the caller's
+// count is an estimate already, and an index of millions is costly to overshoot.
+std::size_t slots_for(std::size_t used, std::size_t slots) {
+  if (!too_full(used, slots)) return slots;
+  return used / 3 * 4 + 64;
+}
 
 template <class Hash>
 void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_t count, Hash hash) {
@@ -143,8 +151,7 @@ void SymbolTable::rebuild(std::size_t slot_count) {
 }
 
 void SymbolTable::reserve(std::size_t n) {
-  std::size_t want = slots_.empty() ? 256 : slots_.size();
-  while (too_full(names_.size() + n, want)) want *= 2;
+  std::size_t want = slots_for(names_.size() + n, slots_.size());
   if (want != slots_.size()) rebuild(want);
 }
 
@@ -174,8 +181,7 @@ TermStore::TermStore() {
 
 void TermStore::reserve(std::size_t n) {
   nodes_.reserve(nodes_.size() + n);
-  std::size_t want = index_.size();
-  while (too_full(nodes_.size() + n, want)) want *= 2;
+  std::size_t want = slots_for(nodes_.size() + n, index_.size());
   if (want != index_.size()) rebuild_index(want);
 }
 
@@ -209,16 +215,8 @@ __attribute__((always_inline)) inline uint64_t TermStore::hash_of(TermKind kind,
   return h ^ (h >> 32);
 }
 
-void TermStore::prefetch_symbol(SymbolId s) const {
-  if (s < symbol_terms_.size()) __builtin_prefetch(&symbol_terms_[s]);
-}
-
-void TermStore::prefetch_cons_slot(TermId head, TermId tail) const {
-  __builtin_prefetch(&index_[first_slot(hash_of(TermKind::CONS, head, tail), index_.size())]);
-}
-
-void TermStore::prefetch_symbol_slot(SymbolId s) const {
-  __builtin_prefetch(&index_[first_slot(hash_of(TermKind::SYMBOL, s, 0), index_.size())]);
+void TermStore::prefetch_slot(TermKind kind, uint32_t a, uint32_t b) const {
+  __builtin_prefetch(&index_[first_slot(hash_of(kind, a, b), index_.size())]);
 }
 
 TermId TermStore::likely_cons(TermId head, TermId tail) const {
@@ -231,6 +229,164 @@ TermId TermStore::likely_cons(TermId head, TermId tail) const {
       __builtin_prefetch(&nodes_[slot_id(slot)]);
       return slot_id(slot);
     }
+  }
+}
+
+// ---- bulk building --------------------------------------------------------------------
+// Building a list of constants looks up each name and then each cell in tables far
+// larger than the cache, and each lookup waits for the one before. For a batch of lists,
+// the passes below work out which entries the build will read or fill and touch them a
+// stage at a time, so that the misses overlap. The passes only read, and what they find
+// about cells is a guess (hashes are not checked against nodes); the build that follows
+// makes everything in order and checks it all.
+
+struct TermStore::Bulk {
+  static constexpr uint32_t kUnknown = UINT32_MAX;
+  struct Element {  // one name of a list of the batch
+    std::string_view name;
+    uint64_t hash;
+    SymbolId symbol;  // its id, if interned already
+    TermId term;      // its constant, if made already
+  };
+  struct List {
+    uint32_t first, count;
+    uint32_t known_cells;  // cells, innermost first, found in the store
+    TermId outer_known;    // the outermost of these (kNil if none)
+  };
+  std::vector<Element> elements;
+  std::vector<List> lists;
+  std::vector<TermId> items;
+  // Symbols and terms the batch will make, as predicted: a small open-addressed map
+  // from a key to the id it will get, emptied for each batch by a new stamp.
+  struct Predicted {
+    uint64_t key;
+    uint32_t id;
+    uint32_t stamp;
+  };
+  std::array<Predicted, 2048> predicted{};
+  uint32_t stamp = 0;
+
+  // The entry for `key`; `inserted` tells whether it is new in this batch.
+  uint32_t& predict(uint64_t key, bool& inserted) {
+    std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 53;
+    for (;; i = (i + 1) & (predicted.size() - 1)) {
+      Predicted& p = predicted[i];
+      if (p.stamp != stamp) {
+        p = {key, kUnknown, stamp};
+        inserted = true;
+        return p.id;
+      }
+      if (p.key == key) {
+        inserted = false;
+        return p.id;
+      }
+    }
+  }
+};
+
+TermStore::~TermStore() = default;
+
+void TermStore::ground_name_lists(const std::string_view* names, const uint32_t* lengths, std::size_t count, TermId* out) {
+  if (!bulk_) bulk_ = std::make_unique<Bulk>();
+  Bulk& b = *bulk_;
+  constexpr uint32_t kUnknown = Bulk::kUnknown;
+  b.lists.clear();
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    b.lists.push_back({static_cast<uint32_t>(total), lengths[k], 0, kNil});
+    total += lengths[k];
+  }
+  b.elements.resize(total);
+  // 1. Hash each name and fetch the slot where its lookup starts.
+  for (std::size_t k = 0; k < total; ++k) {
+    Bulk::Element& e = b.elements[k];
+    e.name = names[k];
+    e.hash = SymbolTable::hash(e.name);
+    symbols_.prefetch_slot(e.hash);
+  }
+  // 2. Symbol ids, exact; fetch their constants.
+  for (Bulk::Element& e : b.elements) {
+    e.symbol = symbols_.find(e.name, e.hash);
+    e.term = kUnknown;
+    if (e.symbol != kUnknown && e.symbol < symbol_terms_.size()) __builtin_prefetch(&symbol_terms_[e.symbol]);
+  }
+  for (Bulk::Element& e : b.elements)
+    if (e.symbol != kUnknown && e.symbol < symbol_terms_.size() && symbol_terms_[e.symbol] != 0) e.term = symbol_terms_[e.symbol];
+  // 3. Cells that exist already, innermost first: each level needs the one below.
+  for (uint32_t level = 0;; ++level) {
+    bool any = false;
+    for (Bulk::List& l : b.lists) {
+      if (l.known_cells != level || level >= l.count) continue;
+      TermId head = b.elements[l.first + l.count - 1 - level].term;
+      if (head == kUnknown) continue;
+      prefetch_slot(TermKind::CONS, head, l.outer_known);
+      any = true;
+    }
+    if (!any) break;
+    for (Bulk::List& l : b.lists) {
+      if (l.known_cells != level || level >= l.count) continue;
+      TermId head = b.elements[l.first + l.count - 1 - level].term;
+      if (head == kUnknown) continue;
+      TermId cell = likely_cons(head, l.outer_known);
+      if (cell == kUnknown) continue;
+      l.outer_known = cell;
+      l.known_cells = level + 1;
+    }
+  }
+  // 4. Replay the order of creation to predict the ids of new symbols and terms, and
+  // fetch the slots where the new ones will be entered.
+  ++b.stamp;
+  uint32_t next_symbol = static_cast<uint32_t>(symbols_.size());
+  uint32_t next_term = static_cast<uint32_t>(nodes_.size());
+  for (const Bulk::List& l : b.lists) {
+    b.items.clear();
+    for (uint32_t k = l.first; k < l.first + l.count; ++k) {
+      const Bulk::Element& e = b.elements[k];
+      bool inserted;
+      SymbolId s = e.symbol;
+      if (s == kUnknown) {  // a new symbol, unless the batch made it already
+        uint32_t& id = b.predict(e.hash, inserted);
+        if (inserted) id = next_symbol++;
+        s = id;
+      }
+      TermId t = e.term;
+      if (t == kUnknown) {
+        uint32_t& id = b.predict(uint64_t{1} << 63 | s, inserted);
+        if (inserted) {
+          id = next_term++;
+          prefetch_slot(TermKind::SYMBOL, s, 0);
+        }
+        t = id;
+      }
+      b.items.push_back(t);
+    }
+    TermId tail = l.outer_known;
+    for (uint32_t level = l.known_cells; level < l.count; ++level) {
+      TermId head = b.items[l.count - 1 - level];
+      bool inserted;
+      uint32_t& id = b.predict(uint64_t{head} << 32 | tail, inserted);
+      if (inserted) {
+        id = next_term++;
+        prefetch_slot(TermKind::CONS, head, tail);
+      }
+      tail = id;
+    }
+  }
+  // 5. The build: each list's names in order, each interned and made a constant, then
+  // its cells innermost first, exactly as intern(), symbol() and ground_list() do.
+  for (std::size_t k = 0; k < count; ++k) {
+    const Bulk::List& l = b.lists[k];
+    b.items.clear();
+    for (uint32_t i = l.first; i < l.first + l.count; ++i) {
+      const Bulk::Element& e = b.elements[i];
+      if (e.term != kUnknown) {
+        b.items.push_back(e.term);
+        continue;
+      }
+      SymbolId s = e.symbol != kUnknown ? e.symbol : symbols_.intern(e.name, e.hash);
+      b.items.push_back(symbol(s));
+    }
+    out[k] = ground_list(b.items.data(), b.items.data() + b.items.size());
   }
 }
 

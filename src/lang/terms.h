@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -79,6 +80,7 @@ struct TermNode {
 class TermStore {
 public:
   TermStore();
+  ~TermStore();
 
   static constexpr TermId kNil = 0;
 
@@ -100,14 +102,13 @@ public:
   // reader that gave up half-way leaves the store as it found it.
   void truncate(std::size_t size, std::size_t symbol_count);
 
-  // Read-only hints for a reader about to build many terms (see SymbolTable).
-  void prefetch_symbol(SymbolId s) const;
-  TermId made_symbol(SymbolId s) const { return s < symbol_terms_.size() ? symbol_terms_[s] : 0; }  // 0: not made yet
-  void prefetch_cons_slot(TermId head, TermId tail) const;
-  void prefetch_symbol_slot(SymbolId s) const;  // where symbol(s) would enter a new term
-  // The id in the first slot whose hash matches (head . tail), nodes not compared;
-  // UINT32_MAX if none. Brings that node into the cache.
-  TermId likely_cons(TermId head, TermId tail) const;
+  // Builds lists of constants in bulk, for the initial state of a large problem. For
+  // each k < count, out[k] is the list (c1 ... cn) of the constants of the next
+  // lengths[k] names of `names` (taken as written: no case folding). Every symbol,
+  // constant and cell is made in the order that intern(), symbol() and ground_list()
+  // would make them, list after list; only the table lookups of all the lists are
+  // started together, so that their cache misses overlap.
+  void ground_name_lists(const std::string_view* names, const uint32_t* lengths, std::size_t count, TermId* out);
 
   const TermNode& node(TermId t) const { return nodes_[t]; }
   TermKind kind(TermId t) const { return nodes_[t].kind; }
@@ -129,6 +130,12 @@ private:
   static uint64_t hash_of(TermKind kind, uint32_t a, uint32_t b);
   void rebuild_index(std::size_t slot_count);
   TermId intern(TermKind kind, bool ground, uint32_t a, uint32_t b);
+  void prefetch_slot(TermKind kind, uint32_t a, uint32_t b) const;
+  // The id in the first slot whose hash matches (head . tail), nodes not compared;
+  // UINT32_MAX if none. Brings that node into the cache.
+  TermId likely_cons(TermId head, TermId tail) const;
+  struct Bulk;  // scratch space of ground_name_lists()
+  std::unique_ptr<Bulk> bulk_;
 
   MappedArray<TermNode> nodes_;
   // Open addressing over term ids: a slot holds the upper half of the term's hash
