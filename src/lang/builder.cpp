@@ -546,12 +546,10 @@ private:
     lengths_.clear();
     offsets_.clear();
     while (lengths_.size() < kBatch) {
-      cursor.skip_blanks();
-      if (cursor.at_end() || cursor.peek() != '(') break;
-      const uint32_t at = cursor.offset();
       const std::size_t mark = tokens_.size();
       bool upper = false;
-      if (!cursor.read_symbol_list(tokens_, upper)) break;
+      uint32_t at;
+      if (!cursor.read_symbol_list(tokens_, upper, at)) break;
       if (upper || !plain_atom(text, tokens_.data() + mark, tokens_.data() + tokens_.size())) {
         tokens_.resize(mark);
         cursor.seek(at);  // atom() folds the case, or reports the problem

@@ -104,7 +104,8 @@ std::vector<NodeRef> Tree::forms() const { return NodeRef(this, 0).children(); }
 namespace {
 
 // Byte classes, as the "C" locale has them (the reader never depends on a locale).
-enum : uint8_t { kSpace = 1, kDelimiter = 2, kSymbolChar = 4, kDigit = 8, kUpper = 16 };
+// kOther marks the bytes that are neither a delimiter nor part of a symbol.
+enum : uint8_t { kSpace = 1, kDelimiter = 2, kSymbolChar = 4, kDigit = 8, kUpper = 16, kOther = 32 };
 
 constexpr std::array<uint8_t, 256> make_classes() {
   std::array<uint8_t, 256> t{};
@@ -114,6 +115,8 @@ constexpr std::array<uint8_t, 256> make_classes() {
   for (int c = 'a'; c <= 'z'; ++c) t[c] = kSymbolChar;
   for (int c = 'A'; c <= 'Z'; ++c) t[c] = kSymbolChar | kUpper;
   for (unsigned char c : {'-', '_', '?', '!', ':', '<', '>', '=', '*', '/', '+', '^', '.', '&', '$', '%', '~'}) t[c] = kSymbolChar;
+  for (auto& k : t)
+    if (k == 0) k = kOther;
   return t;
 }
 constexpr std::array<uint8_t, 256> kClasses = make_classes();
@@ -305,37 +308,43 @@ bool Cursor::at_lone_dot() const {
   return offset_ < text.size() && text[offset_] == '.' && (offset_ + 1 == text.size() || is_delimiter(text[offset_ + 1]));
 }
 
-bool Cursor::read_symbol_list(std::vector<Token>& out, bool& upper) {
+bool Cursor::read_symbol_list(std::vector<Token>& out, bool& upper, uint32_t& open) {
+  skip_blanks();
+  open = offset_;
   const std::string_view text = reader_->text();
-  const std::size_t n = text.size();
-  const auto cls = [&](std::size_t i) { return kClasses[static_cast<unsigned char>(text[i])]; };
-  std::size_t i = offset_;
-  if (i >= n || text[i] != '(') return false;
-  ++i;
+  const auto* const base = reinterpret_cast<const unsigned char*>(text.data());
+  const auto* const end = base + text.size();
+  const unsigned char* p = base + offset_;
+  if (p == end || *p != '(') return false;
+  ++p;
   const std::size_t mark = out.size();
-  uint8_t any = 0;
+  uint8_t seen = 0;  // the classes of all bytes of the symbols
   for (;;) {
-    while (i < n && (cls(i) & kSpace)) ++i;
-    if (i >= n) break;
-    if (text[i] == ')') {
+    while (p != end && (kClasses[*p] & kSpace)) ++p;
+    if (p == end) break;
+    if (*p == ')') {
       if (out.size() == mark) break;  // '()': not an atom's shape
-      upper = any & kUpper;
-      offset_ = static_cast<uint32_t>(i + 1);
+      upper = seen & kUpper;
+      offset_ = static_cast<uint32_t>(p + 1 - base);
       return true;
     }
-    // A token runs to the next delimiter; it is a symbol when every byte is a
-    // symbol character and it neither looks like a number nor is a lone '.'.
-    const std::size_t start = i;
-    uint8_t all = kSymbolChar;
-    for (; i < n; ++i) {
-      uint8_t k = cls(i);
+    // A token runs to the next delimiter; it is a symbol when every byte is a symbol
+    // character and it neither looks like a number nor is a lone '.'.
+    const unsigned char* start = p;
+    uint8_t classes = 0;
+    for (; p != end; ++p) {
+      uint8_t k = kClasses[*p];
       if (k & kDelimiter) break;
-      all &= k;
-      any |= k;
+      classes |= k;
     }
-    std::string_view tok = text.substr(start, i - start);
-    if (!(all & kSymbolChar) || tok.empty() || tok == "." || looks_numeric(tok)) break;
-    out.push_back({static_cast<uint32_t>(start), static_cast<uint32_t>(tok.size())});
+    const auto length = static_cast<std::size_t>(p - start);
+    if (length == 0 || (classes & kOther)) break;  // '(' or ';' here, or a stray byte
+    if ((kClasses[*start] & kDigit) || *start == '+' || *start == '-' || *start == '.') {
+      std::string_view tok(reinterpret_cast<const char*>(start), length);
+      if (tok == "." || looks_numeric(tok)) break;
+    }
+    seen |= classes;
+    out.push_back({static_cast<uint32_t>(start - base), static_cast<uint32_t>(length)});
   }
   out.resize(mark);
   return false;

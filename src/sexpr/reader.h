@@ -118,17 +118,18 @@ public:
   void seek(uint32_t offset) { offset_ = offset; }
 
   // The fast path for the bulk of a large problem, a long run of lists of plain
-  // symbols such as (on b1 b2). If the datum at the cursor is a non-empty list whose
-  // elements are all symbols, with nothing but whitespace between them (no nested
-  // list, number, dot or comment), appends each symbol's offset and length to `out`,
-  // sets `upper` when any has an upper-case letter, moves past the ')' and returns
-  // true. Otherwise returns false and changes nothing: read() then reads the datum,
-  // and reports what is wrong with it, as usual.
+  // symbols such as (on b1 b2). Skips blanks; then, if the datum there is a non-empty
+  // list whose elements are all symbols with nothing but whitespace between them (no
+  // nested list, number, dot or comment), appends each symbol's offset and length to
+  // `out`, sets `upper` when any has an upper-case letter and `open` to the offset of
+  // the '(', moves past the ')' and returns true. Otherwise returns false, with the
+  // cursor at the datum and `out` as it was: read() then reads the datum, and reports
+  // what is wrong with it, as usual.
   struct Token {
     uint32_t offset;
     uint32_t length;
   };
-  bool read_symbol_list(std::vector<Token>& out, bool& upper);
+  bool read_symbol_list(std::vector<Token>& out, bool& upper, uint32_t& open);
   const diag::SourceRef& file() const;
 
 private:
