@@ -672,6 +672,8 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
       std::size_t room = (file->text().size() - cursor.offset()) / 16;
       part.atoms.reserve(room);
       part.atom_offsets.reserve(room);
+      advise_huge_pages(part.atoms.data(), room * sizeof(TermId));
+      advise_huge_pages(part.atom_offsets.data(), room * sizeof(uint32_t));
       // The store's tables are sized once for what the rest of the text is likely to
       // hold, a term per 8 bytes and a new name per 48 (a generated blocks problem
       // has one per 9 to 10 and one per 60 to 70): regrowing a table of millions of

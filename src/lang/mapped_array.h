@@ -10,12 +10,23 @@
 #include <sys/mman.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <new>
 #include <type_traits>
 #include <utility>
 
 namespace chop::lang {
+
+// Asks for transparent huge pages over the whole pages of [p, p + bytes), memory of a
+// large buffer allocated elsewhere (a std::vector's): filled in order, it then costs a
+// page fault per 2 MiB rather than per 4 KiB. Only a hint.
+inline void advise_huge_pages(void* p, std::size_t bytes) {
+  constexpr std::uintptr_t kPage = 4096;
+  auto begin = (reinterpret_cast<std::uintptr_t>(p) + kPage - 1) / kPage * kPage;
+  auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kPage * kPage;
+  if (end > begin + (2u << 20)) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 template <class T>
 class MappedArray {

@@ -5,6 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <new>
+
+#include <sys/mman.h>
 
 namespace chop::lang {
 
@@ -97,6 +100,53 @@ uint64_t mix(uint64_t h) {
 
 }  // namespace
 
+namespace {
+constexpr std::size_t kHugePage = 2u << 20;
+
+// A mapping of `bytes` (a multiple of 2 MiB) that starts on a 2 MiB boundary, so that
+// huge pages can back all of it.
+void* map_huge(std::size_t bytes) {
+  void* p = mmap(nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  auto start = reinterpret_cast<std::uintptr_t>(p);
+  auto aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+  if (aligned > start) munmap(p, aligned - start);
+  munmap(reinterpret_cast<void*>(aligned + bytes), start + kHugePage - aligned);
+  madvise(reinterpret_cast<void*>(aligned), bytes, MADV_HUGEPAGE);
+  return reinterpret_cast<void*>(aligned);
+}
+}  // namespace
+
+void NameList::push_back(std::string_view name) {
+  std::size_t k = size_ & kMask;
+  if (k == 0 && (size_ >> kShift) == chunks_.size()) {
+    constexpr std::size_t bytes = sizeof(std::string) << kShift;
+    // The first chunk takes ordinary memory: most tables never need a second.
+    void* p = chunks_.empty() ? ::operator new(bytes) : map_huge(bytes);
+    chunks_.push_back(static_cast<std::string*>(p));
+  }
+  new (&chunks_[size_ >> kShift][k]) std::string(name);
+  ++size_;
+}
+
+void NameList::truncate(std::size_t n) {
+  while (size_ > n) {
+    --size_;
+    chunks_[size_ >> kShift][size_ & kMask].~basic_string();
+  }
+  // Chunks left empty are given back, but for the first.
+  std::size_t keep = size_ == 0 ? 1 : ((size_ - 1) >> kShift) + 1;
+  while (chunks_.size() > keep) {
+    munmap(chunks_.back(), sizeof(std::string) << kShift);
+    chunks_.pop_back();
+  }
+}
+
+NameList::~NameList() {
+  truncate(0);
+  if (!chunks_.empty()) ::operator delete(chunks_[0]);
+}
+
 uint64_t SymbolTable::hash(std::string_view name) {
   if (name.size() <= 8) return mix(short_key(name.data(), name.size()) ^ (name.size() + 1) * 0x9E3779B97F4A7C15ull);
   return name_hash(name);
@@ -115,7 +165,7 @@ SymbolId SymbolTable::intern(std::string_view name, uint64_t h) {
     Slot& slot = slots_[i];
     if (slot.id1 == 0) {
       auto id = static_cast<SymbolId>(names_.size());
-      names_.emplace_back(name);
+      names_.push_back(name);
       slot = key;
       slot.id1 = id + 1;
       return id;
@@ -161,7 +211,7 @@ void SymbolTable::prefetch_slot(uint64_t hash) const {
 
 void SymbolTable::truncate(std::size_t size) {
   if (size >= names_.size()) return;
-  names_.resize(size);
+  names_.truncate(size);
   rebuild(slots_.size());
 }
 

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -16,6 +15,29 @@ namespace chop::lang {
 
 using SymbolId = uint32_t;
 using TermId = uint32_t;
+
+// The names of a symbol table, in chunks of 2^16 strings that never move (name()
+// hands out references). A large problem has millions of names: a chunk after the
+// first is a 2 MiB mapping of its own on a huge page, filled in order, where a
+// std::deque would fault in its memory 4 KiB at a time.
+class NameList {
+public:
+  NameList() = default;
+  NameList(const NameList&) = delete;
+  NameList& operator=(const NameList&) = delete;
+  ~NameList();
+
+  const std::string& operator[](std::size_t i) const { return chunks_[i >> kShift][i & kMask]; }
+  std::size_t size() const { return size_; }
+  void push_back(std::string_view name);
+  void truncate(std::size_t n);  // forgets the names from n on
+
+private:
+  static constexpr unsigned kShift = 16;
+  static constexpr std::size_t kMask = (std::size_t{1} << kShift) - 1;
+  std::vector<std::string*> chunks_;
+  std::size_t size_ = 0;
+};
 
 class SymbolTable {
 public:
@@ -53,7 +75,7 @@ private:
     return slot.key == key.key && slot.tag == key.tag && (key.tag != kLongTag || names_[slot.id1 - 1] == name);
   }
   void rebuild(std::size_t slot_count);
-  std::deque<std::string> names_;  // a deque: names keep their address as it grows
+  NameList names_;
   MappedArray<Slot> slots_;        // open addressing, linear probing
 };
 
