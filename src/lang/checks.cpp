@@ -391,8 +391,15 @@ std::string summary(const Model& model) {
   const Domain& d = model.domain;
   std::set<SymbolId> preds;
   for (const auto& p : model.problems)
-    for (const auto& part : p.parts)
-      for (TermId a : part.atoms) preds.insert(atom_pred(*model.terms, a));
+    for (const auto& part : p.parts) {
+      // A large state lists atoms of one predicate in runs: a run costs one insertion.
+      SymbolId last = kNoLabel;
+      for (TermId a : part.atoms) {
+        SymbolId pred = atom_pred(*model.terms, a);
+        if (pred != last) preds.insert(pred);
+        last = pred;
+      }
+    }
   for (const auto& ax : d.axioms) preds.insert(ax.pred);
   std::string out = "domain " + d.name + ": " + std::to_string(d.operators.size()) + " operators, " + std::to_string(d.methods.size()) +
                     " methods, " + std::to_string(d.axioms.size()) + " axioms, " + std::to_string(preds.size()) + " predicates\n";
