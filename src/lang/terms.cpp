@@ -73,10 +73,6 @@ void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_
   index = std::move(fresh);
 }
 
-}  // namespace
-
-namespace {
-
 // The bytes of a name of at most 8 bytes as a zero-padded little-endian word, read
 // with loads that stay inside the name (it may end a file mapping).
 uint64_t short_key(const char* p, std::size_t len) {
@@ -98,9 +94,6 @@ uint64_t mix(uint64_t h) {
   return h ^ (h >> 32);
 }
 
-}  // namespace
-
-namespace {
 constexpr std::size_t kHugePage = 2u << 20;
 
 // A mapping of `bytes` (a multiple of 2 MiB) that starts on a 2 MiB boundary, so that

@@ -59,16 +59,16 @@ public:
   // the slot where the lookup of a name with this hash starts.
   void prefetch_slot(uint64_t hash) const;
 
-  // A slot of the index: names of up to 8 bytes are kept in the slot itself, so that
-  // the lookup of a short name (most names of a large problem) reads the slot and
-  // nothing else. A longer name is kept as its hash, and compared on a match.
+private:
+  // A slot of the index (open addressing, linear probing). A name of up to 8 bytes is
+  // kept in the slot itself, so that the lookup of a short name (most names of a large
+  // problem) reads the slot and nothing else; a longer one is kept as its hash, and
+  // compared with the name on a match.
   struct Slot {
     uint64_t key;  // short: the name's bytes, zero-padded; long: its hash
     uint32_t id1;  // the symbol id plus one; 0 marks a free slot
     uint32_t tag;  // short: the name's length; long: kLongTag
   };
-
-private:
   static constexpr uint32_t kLongTag = 0xFFFFFFFFu;
   static Slot key_of(std::string_view name, uint64_t hash);
   bool matches(const Slot& slot, const Slot& key, std::string_view name) const {
@@ -76,7 +76,7 @@ private:
   }
   void rebuild(std::size_t slot_count);
   NameList names_;
-  MappedArray<Slot> slots_;        // open addressing, linear probing
+  MappedArray<Slot> slots_;
 };
 
 enum class TermKind : uint8_t {
