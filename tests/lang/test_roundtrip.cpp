@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "diag/diagnostic.h"
+#include "lang/builder.h"
 #include "lang/checks.h"
 #include "lang/loader.h"
 #include "lang/printer.h"
+#include "sexpr/reader.h"
 
 namespace chop::lang {
 namespace {
@@ -140,6 +142,43 @@ TEST(RoundTrip, TrickyTerms) {
   EXPECT_EQ(a.domain, b.domain);
   EXPECT_NE(a.domain.find("(call f . nil)"), std::string::npos) << a.domain;
   EXPECT_NE(a.domain.find("1.0E999"), std::string::npos) << a.domain;
+}
+
+// A problem read from its text (plain atoms in batches, the rest atom by atom) makes
+// the same symbols and terms, with the same ids, as one built from a tree of the file.
+TEST(RoundTrip, TextPathMatchesTreePath) {
+  std::string state;
+  for (int i = 0; i < 300; ++i) {
+    state += "(on b" + std::to_string(i) + " b" + std::to_string(i * 7 % 300) + ") ";
+    switch (i % 10) {
+      case 0: state += "(On B" + std::to_string(i) + " b1) "; break;
+      case 1: state += "(w b" + std::to_string(i) + " 3 -2.5) "; break;
+      case 2: state += "(pair (b1 b2) b3) (x nil) (y (b1 . b2)) "; break;
+      case 3: state += "( on\tb1\n b2 ) (p +a - a.b) "; break;
+      case 4: state += "(p a ; a comment\n b) ; another\n"; break;
+      case 5: state += "(averyveryverylongname_" + std::to_string(i) + " b1) (z) "; break;
+      default: break;
+    }
+  }
+  std::string text = "(defproblem p d (" + state + ") ((t b1)) nil ((t b2)))";
+  diag::DiagnosticSink sink;
+  Model by_text, by_tree;
+  load_problem_text(by_text, "p", text, sink);
+  build_problem(by_tree, sexpr::read_string("p", text), sink);
+  const TermStore& a = *by_text.terms;
+  const TermStore& b = *by_tree.terms;
+  ASSERT_EQ(a.size(), b.size());
+  for (TermId t = 0; t < a.size(); ++t) {
+    EXPECT_EQ(a.kind(t), b.kind(t)) << t;
+    EXPECT_EQ(a.node(t).a, b.node(t).a) << t;
+    EXPECT_EQ(a.node(t).b, b.node(t).b) << t;
+  }
+  ASSERT_EQ(a.symbols().size(), b.symbols().size());
+  for (SymbolId s = 0; s < a.symbols().size(); ++s) EXPECT_EQ(a.symbols().name(s), b.symbols().name(s)) << s;
+  ASSERT_EQ(by_text.problems.size(), 1u);
+  ASSERT_EQ(by_text.problems[0].parts.size(), 2u);
+  EXPECT_EQ(by_text.problems[0].parts[0].atoms, by_tree.problems[0].parts[0].atoms);
+  EXPECT_EQ(by_text.problems[0].parts[0].atom_offsets, by_tree.problems[0].parts[0].atom_offsets);
 }
 
 TEST(RoundTrip, PrintedDomainText) {

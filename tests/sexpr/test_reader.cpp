@@ -1,7 +1,9 @@
 // The s-expression reader: positions, comments, case, numbers, symbols, dotted lists, nil.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "diag/diagnostic.h"
 #include "sexpr/reader.h"
@@ -151,4 +153,40 @@ TEST(Reader, CrLfLineEnds) {
 }
 
 }  // namespace
+// The cursor's fast path takes lists of plain symbols only, and leaves anything else
+// where it is for read().
+TEST(Cursor, SymbolLists) {
+  auto file = std::make_shared<diag::SourceFile>("t", " (on a b)\n( Clear  x ) (p 1) (p . q) (p (q)) (p a;c\n) () (p a.b +c)");
+  Cursor c(file);
+  std::vector<Cursor::Token> out;
+  bool upper = false;
+  uint32_t open = 0;
+  auto text_of = [&](const Cursor::Token& t) { return std::string(file->text().substr(t.offset, t.length)); };
+  ASSERT_TRUE(c.read_symbol_list(out, upper, open));
+  EXPECT_EQ(open, 1u);
+  EXPECT_FALSE(upper);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(text_of(out[0]), "on");
+  EXPECT_EQ(text_of(out[2]), "b");
+  ASSERT_TRUE(c.read_symbol_list(out, upper, open));
+  EXPECT_TRUE(upper);
+  EXPECT_EQ(out.size(), 5u);
+  EXPECT_EQ(text_of(out[4]), "x");
+  for (const char* rest : {"(p 1)", "(p . q)", "(p (q))", "(p a;c\n)", "()"}) {
+    uint32_t at = c.offset();
+    EXPECT_FALSE(c.read_symbol_list(out, upper, open)) << rest;
+    EXPECT_EQ(out.size(), 5u) << rest;
+    EXPECT_EQ(c.offset(), open) << rest;  // at the datum, for read()
+    EXPECT_EQ(file->text().substr(open, std::string(rest).size()), rest);
+    EXPECT_GE(c.offset(), at);
+    Tree t;
+    c.read(t, 0);
+  }
+  ASSERT_TRUE(c.read_symbol_list(out, upper, open));
+  EXPECT_EQ(text_of(out[6]), "a.b");
+  EXPECT_EQ(text_of(out[7]), "+c");
+  c.skip_blanks();
+  EXPECT_TRUE(c.at_end());
+}
+
 }  // namespace chop::sexpr
