@@ -141,26 +141,25 @@ NameList::~NameList() {
 }
 
 uint64_t SymbolTable::hash(std::string_view name) {
-  if (name.size() <= 8) return mix(short_key(name.data(), name.size()) ^ (name.size() + 1) * 0x9E3779B97F4A7C15ull);
+  if (name.size() <= kShortName) return mix(key_of(name, 0) * 0x9E3779B97F4A7C15ull);
   return name_hash(name);
 }
 
-SymbolTable::Slot SymbolTable::key_of(std::string_view name, uint64_t hash) {
-  if (name.size() <= 8) return {short_key(name.data(), name.size()), 0, static_cast<uint32_t>(name.size())};
-  return {hash, 0, kLongTag};
+uint64_t SymbolTable::key_of(std::string_view name, uint64_t hash) {
+  if (name.size() <= kShortName) return short_key(name.data(), name.size()) | uint64_t{name.size()} << 56;
+  return hash | kLongTag << 56;
 }
 
 SymbolId SymbolTable::intern(std::string_view name, uint64_t h) {
   if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
-  const Slot key = key_of(name, h);
+  const uint64_t key = key_of(name, h);
   std::size_t n = slots_.size();
   for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
     Slot& slot = slots_[i];
     if (slot.id1 == 0) {
       auto id = static_cast<SymbolId>(names_.size());
       names_.push_back(name);
-      slot = key;
-      slot.id1 = id + 1;
+      slot = {key, id + 1};
       return id;
     }
     if (matches(slot, key, name)) return slot.id1 - 1;
@@ -169,7 +168,7 @@ SymbolId SymbolTable::intern(std::string_view name, uint64_t h) {
 
 SymbolId SymbolTable::find(std::string_view name, uint64_t h) const {
   if (slots_.empty()) return UINT32_MAX;
-  const Slot key = key_of(name, h);
+  const uint64_t key = key_of(name, h);
   std::size_t n = slots_.size();
   for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
     const Slot& slot = slots_[i];
@@ -187,8 +186,7 @@ void SymbolTable::rebuild(std::size_t slot_count) {
     std::size_t i = first_slot(h, slot_count);
     while (fresh[i].id1 != 0)
       if (++i == slot_count) i = 0;
-    fresh[i] = key_of(name, h);
-    fresh[i].id1 = static_cast<uint32_t>(id + 1);
+    fresh[i] = {key_of(name, h), static_cast<uint32_t>(id + 1)};
   }
   slots_ = std::move(fresh);
 }

@@ -60,19 +60,21 @@ public:
   void prefetch_slot(uint64_t hash) const;
 
 private:
-  // A slot of the index (open addressing, linear probing). A name of up to 8 bytes is
-  // kept in the slot itself, so that the lookup of a short name (most names of a large
-  // problem) reads the slot and nothing else; a longer one is kept as its hash, and
-  // compared with the name on a match.
-  struct Slot {
-    uint64_t key;  // short: the name's bytes, zero-padded; long: its hash
+  // A slot of the index (open addressing, linear probing), 12 bytes. A name of up to 7
+  // bytes is kept in the slot itself, so that the lookup of a short name (most names
+  // of a large problem) reads the slot and nothing else; a longer one is kept as its
+  // hash, and compared with the name on a match.
+  struct __attribute__((packed)) Slot {
+    uint64_t key;  // short: the name's bytes, zero-padded, its length in the top byte;
+                   // long: its hash with the top byte kLongTag
     uint32_t id1;  // the symbol id plus one; 0 marks a free slot
-    uint32_t tag;  // short: the name's length; long: kLongTag
   };
-  static constexpr uint32_t kLongTag = 0xFFFFFFFFu;
-  static Slot key_of(std::string_view name, uint64_t hash);
-  bool matches(const Slot& slot, const Slot& key, std::string_view name) const {
-    return slot.key == key.key && slot.tag == key.tag && (key.tag != kLongTag || names_[slot.id1 - 1] == name);
+  static_assert(sizeof(Slot) == 12);
+  static constexpr std::size_t kShortName = 7;
+  static constexpr uint64_t kLongTag = 0xFF;
+  static uint64_t key_of(std::string_view name, uint64_t hash);
+  bool matches(const Slot& slot, uint64_t key, std::string_view name) const {
+    return slot.key == key && (key >> 56 != kLongTag || names_[slot.id1 - 1] == name);
   }
   void rebuild(std::size_t slot_count);
   NameList names_;
