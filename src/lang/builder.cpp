@@ -515,140 +515,60 @@ private:
   std::string fold_buffer_;    // reused by intern()
   std::vector<TermId> stack_;  // items of the lists being built, innermost last
 
-  // ---- prefetching for large initial states --------------------------------------------
-  // Building an atom looks up each of its symbols and then each of its list cells in
-  // tables far larger than the cache, and each lookup waits for the one before. For
-  // a batch of atoms already read, these passes work out which entries the build will
-  // read or fill, and touch them a stage at a time so that the misses overlap. They
-  // only read: what they find is a guess (hashes are not checked against names or
-  // nodes), and the build that follows is unchanged and checks everything itself.
-  std::array<sexpr::Tree, 32> batch_;
-  static constexpr uint32_t kUnknown = UINT32_MAX;
-  struct Element {  // one symbol of an atom of the batch
-    std::string_view name;
-    uint64_t hash;
-    SymbolId symbol = kUnknown;  // its id, if interned already
-    TermId term = kUnknown;      // its constant term, if made already
-  };
-  struct PlannedAtom {
-    uint32_t first = 0, count = 0;  // its elements in elements_
-    bool plain = true;              // only lower-case symbols: predictable
-    uint32_t known_cells = 0;       // cells, innermost first, found in the store
-    TermId outer_known = TermStore::kNil;
-  };
-  std::vector<Element> elements_;
-  std::vector<PlannedAtom> planned_;
-  // Terms and symbols the batch will make, as predicted: small open-addressed maps from
-  // a key to the id it will get, cleared for each batch.
-  struct Predicted {
-    uint64_t key;
-    uint32_t id;
-  };
-  std::array<Predicted, 1024> predicted_{};
-  std::array<uint32_t, 1024> predicted_batch_{};  // the batch that filled each entry
-  uint32_t batch_number_ = 0;
+  // ---- large initial states ------------------------------------------------------------
+  // Most atoms of a large initial state are lists of plain names, such as (on b1 b2).
+  // These are read straight from the text a batch at a time (no tree), and the term
+  // store builds a batch's atoms together, the table lookups of all of them overlapping
+  // (see TermStore::ground_name_lists), with every symbol and term made in the order
+  // atom() would make them.
+  static constexpr std::size_t kBatch = 32;
+  std::vector<sexpr::Cursor::Token> tokens_;  // the names of the batch's atoms
+  std::vector<std::string_view> names_;
+  std::vector<uint32_t> lengths_;              // names per atom
+  std::vector<uint32_t> offsets_;              // of each atom's '('
+  std::vector<TermId> built_;
 
-  uint32_t* predicted(uint64_t key, bool* inserted) {
-    std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 54;
-    for (;; i = (i + 1) & (predicted_.size() - 1)) {
-      if (predicted_batch_[i] != batch_number_) {
-        predicted_batch_[i] = batch_number_;
-        predicted_[i] = {key, kUnknown};
-        *inserted = true;
-        return &predicted_[i].id;
-      }
-      if (predicted_[i].key == key) {
-        *inserted = false;
-        return &predicted_[i].id;
-      }
+  // Whether the names read from `first` on make a ground atom that atom() would build
+  // without a message: no variable, keyword or nil, and a head that is no operator name.
+  static bool plain_atom(std::string_view text, const sexpr::Cursor::Token* first, const sexpr::Cursor::Token* last) {
+    if (text[first->offset] == '!') return false;
+    for (const auto* t = first; t != last; ++t) {
+      char c = text[t->offset];
+      if (c == '?' || c == ':' || (t->length == 3 && text.substr(t->offset, 3) == "nil")) return false;
     }
+    return true;
   }
 
-  void prefetch_atoms(std::size_t count) {
-    SymbolTable& symbols = terms_.symbols();
-    elements_.clear();
-    planned_.clear();
-    // 1. Hash each symbol and fetch the slot where its lookup starts.
-    for (std::size_t i = 0; i < count; ++i) {
-      PlannedAtom a;
-      a.first = static_cast<uint32_t>(elements_.size());
-      for (NodeRef e : NodeRef(&batch_[i], 1).children_view()) {
-        if (!e.is_symbol()) {
-          a.plain = false;
-          continue;
-        }
-        std::string_view name = e.text();
-        for (char ch : name) a.plain &= !(ch >= 'A' && ch <= 'Z');
-        elements_.push_back({name, SymbolTable::hash(name)});
-        symbols.prefetch_slot(elements_.back().hash);
+  // Reads plain atoms at the cursor into the batch, up to kBatch of them; stops before
+  // anything else. Returns the number read.
+  std::size_t read_batch(sexpr::Cursor& cursor, std::string_view text) {
+    tokens_.clear();
+    lengths_.clear();
+    offsets_.clear();
+    while (lengths_.size() < kBatch) {
+      const std::size_t mark = tokens_.size();
+      bool upper = false;
+      uint32_t at;
+      if (!cursor.read_symbol_list(tokens_, upper, at)) break;
+      if (upper || !plain_atom(text, tokens_.data() + mark, tokens_.data() + tokens_.size())) {
+        tokens_.resize(mark);
+        cursor.seek(at);  // atom() folds the case, or reports the problem
+        break;
       }
-      a.count = static_cast<uint32_t>(elements_.size()) - a.first;
-      planned_.push_back(a);
+      lengths_.push_back(static_cast<uint32_t>(tokens_.size() - mark));
+      offsets_.push_back(at);
     }
-    // 2. Symbol ids; fetch their names and constant terms.
-    for (Element& e : elements_) {
-      e.symbol = symbols.likely_id(e.hash);
-      if (e.symbol == kUnknown) continue;
-      symbols.prefetch_name(e.symbol);
-      terms_.prefetch_symbol(e.symbol);
-    }
-    for (Element& e : elements_)
-      if (e.symbol != kUnknown)
-        if (TermId t = terms_.made_symbol(e.symbol)) e.term = t;
-    // 3. Cells that exist already, innermost first: each level needs the one below.
-    for (uint32_t level = 0;; ++level) {
-      bool any = false;
-      for (PlannedAtom& a : planned_) {
-        if (!a.plain || a.known_cells != level || level >= a.count) continue;
-        TermId head = elements_[a.first + a.count - 1 - level].term;
-        if (head == kUnknown) continue;
-        terms_.prefetch_cons_slot(head, a.outer_known);
-        any = true;
-      }
-      if (!any) break;
-      for (PlannedAtom& a : planned_) {
-        if (!a.plain || a.known_cells != level || level >= a.count) continue;
-        TermId head = elements_[a.first + a.count - 1 - level].term;
-        if (head == kUnknown) continue;
-        TermId cell = terms_.likely_cons(head, a.outer_known);
-        if (cell == kUnknown) continue;
-        a.outer_known = cell;
-        a.known_cells = level + 1;
-      }
-    }
-    // 4. Replay the build's order of creation to predict the ids of new symbols and
-    // terms, and fetch the slots the new cells will be entered in.
-    ++batch_number_;
-    uint32_t next_symbol = static_cast<uint32_t>(symbols.size());
-    uint32_t next_term = static_cast<uint32_t>(terms_.size());
-    for (const PlannedAtom& a : planned_) {
-      if (!a.plain) break;  // beyond this point the ids are unknown
-      for (uint32_t k = a.first; k < a.first + a.count; ++k) {
-        Element& e = elements_[k];
-        bool inserted;
-        if (e.symbol == kUnknown) {  // a new symbol, unless the batch made it already
-          uint32_t* id = predicted(e.hash, &inserted);
-          if (inserted) *id = next_symbol++;
-          e.symbol = *id;
-        }
-        if (e.term == kUnknown) {
-          uint32_t* id = predicted(uint64_t{1} << 63 | e.symbol, &inserted);
-          if (inserted) *id = next_term++;
-          e.term = *id;
-        }
-      }
-      TermId tail = a.outer_known;
-      for (uint32_t level = a.known_cells; level < a.count; ++level) {
-        TermId head = elements_[a.first + a.count - 1 - level].term;
-        bool inserted;
-        uint32_t* id = predicted(uint64_t{head} << 32 | tail, &inserted);
-        if (inserted) {
-          *id = next_term++;
-          terms_.prefetch_cons_slot(head, tail);
-        }
-        tail = *id;
-      }
-    }
+    return lengths_.size();
+  }
+
+  // Builds the atoms of the batch onto `part`.
+  void build_batch(std::string_view text, ProblemPart& part) {
+    names_.clear();
+    for (const auto& t : tokens_) names_.push_back(text.substr(t.offset, t.length));
+    built_.resize(lengths_.size());
+    terms_.ground_name_lists(names_.data(), lengths_.data(), lengths_.size(), built_.data());
+    part.atoms.insert(part.atoms.end(), built_.begin(), built_.end());
+    part.atom_offsets.insert(part.atom_offsets.end(), offsets_.begin(), offsets_.end());
   }
 };
 
@@ -752,20 +672,37 @@ bool Builder::problem_streaming(const diag::SourceRef& file) {
       std::size_t room = (file->text().size() - cursor.offset()) / 16;
       part.atoms.reserve(room);
       part.atom_offsets.reserve(room);
+      advise_huge_pages(part.atoms.data(), room * sizeof(TermId));
+      advise_huge_pages(part.atom_offsets.data(), room * sizeof(uint32_t));
+      // The store's tables are sized once for what the rest of the text is likely to
+      // hold, a term per 8 bytes and a new name per 48 (a generated blocks problem
+      // has one per 9 to 10 and one per 60 to 70): regrowing a table of millions of
+      // entries rehashes them all and holds two copies for a moment. An estimate too
+      // high costs table memory, one too low a regrowth.
+      const std::size_t left = file->text().size() - cursor.offset();
+      terms_.reserve(left / 8);
+      terms_.symbols().reserve(left / 48);
       vars_ = nullptr;
       ground_where_ = "in an initial state atom";
-      // Atoms are read a batch at a time, so that the table entries they need can be
-      // fetched from memory together rather than one miss after another.
-      std::size_t count;
-      do {
-        for (count = 0; count < batch_.size() && next_into(batch_[count], 2); ++count) {}
-        prefetch_atoms(count);
-        for (std::size_t i = 0; i < count; ++i) {
-          const NodeRef a(&batch_[i], 1);
-          part.atoms.push_back(atom(a, nullptr, "a ground atom"));
-          part.atom_offsets.push_back(a.offset());
+      const std::string_view text = file->text();
+      // The text of the atoms built is not needed again (a message would read it
+      // back): a large file gives its memory back as the reading goes.
+      std::size_t released = cursor.offset();
+      constexpr std::size_t kReleaseStep = 8u << 20;
+      for (;;) {
+        if (read_batch(cursor, text) > 0) {
+          build_batch(text, part);
+          if (cursor.offset() - released >= kReleaseStep) {
+            file->release(released, cursor.offset());
+            released = cursor.offset();
+          }
+          continue;
         }
-      } while (count == batch_.size());
+        // Anything but a plain atom (or the state's end) goes the general way.
+        if (!next(2)) break;
+        part.atoms.push_back(atom(datum, nullptr, "a ground atom"));
+        part.atom_offsets.push_back(datum.offset());
+      }
       if (!at_close()) return false;
       cursor.step();
     } else {

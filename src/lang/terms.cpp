@@ -1,9 +1,13 @@
 #include "lang/terms.h"
 
+#include <array>
 #include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <new>
+
+#include <sys/mman.h>
 
 namespace chop::lang {
 
@@ -37,6 +41,13 @@ std::size_t first_slot(uint64_t hash, std::size_t size) { return static_cast<std
 // keys only on equal hashes, so a fuller table costs little and saves memory.
 bool too_full(std::size_t used, std::size_t slots) { return used * 4 >= slots * 3; }
 
+// Room for `used` entries, sized to fit rather than to a power of two: the caller's
+// count is an estimate already, and an index of millions is costly to overshoot.
+std::size_t slots_for(std::size_t used, std::size_t slots) {
+  if (!too_full(used, slots)) return slots;
+  return used / 3 * 4 + 64;
+}
+
 template <class Hash>
 void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_t count, Hash hash) {
   MappedArray<uint64_t> fresh;
@@ -62,62 +73,136 @@ void fill_index(MappedArray<uint64_t>& index, std::size_t slot_count, std::size_
   index = std::move(fresh);
 }
 
+// The bytes of a name of at most 8 bytes as a zero-padded little-endian word, read
+// with loads that stay inside the name (it may end a file mapping).
+uint64_t short_key(const char* p, std::size_t len) {
+  auto byte = [&](std::size_t i) { return static_cast<uint64_t>(static_cast<unsigned char>(p[i])) << (8 * i); };
+  if (len >= 4) {
+    uint32_t lo, hi;
+    std::memcpy(&lo, p, 4);
+    std::memcpy(&hi, p + len - 4, 4);
+    // The two loads overlap for len < 8; the overlapping bytes land where they belong.
+    return uint64_t{lo} | uint64_t{hi} << (8 * (len - 4));
+  }
+  if (len == 0) return 0;
+  return byte(0) | byte(len / 2) | byte(len - 1);
+}
+
+uint64_t mix(uint64_t h) {
+  h = (h ^ (h >> 31)) * 0xBF58476D1CE4E5B9ull;
+  h = (h ^ (h >> 29)) * 0x94D049BB133111EBull;
+  return h ^ (h >> 32);
+}
+
+constexpr std::size_t kHugePage = 2u << 20;
+
+// A mapping of `bytes` (a multiple of 2 MiB) that starts on a 2 MiB boundary, so that
+// huge pages can back all of it.
+void* map_huge(std::size_t bytes) {
+  void* p = mmap(nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  auto start = reinterpret_cast<std::uintptr_t>(p);
+  auto aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+  if (aligned > start) munmap(p, aligned - start);
+  munmap(reinterpret_cast<void*>(aligned + bytes), start + kHugePage - aligned);
+  madvise(reinterpret_cast<void*>(aligned), bytes, MADV_HUGEPAGE);
+  return reinterpret_cast<void*>(aligned);
+}
 }  // namespace
 
-SymbolId SymbolTable::intern(std::string_view name) {
-  if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
-  uint64_t h = name_hash(name);
-  std::size_t n = slots_.size();
-  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
-    uint64_t slot = slots_[i];
-    if (slot == 0) {
-      auto id = static_cast<SymbolId>(names_.size());
-      names_.emplace_back(name);
-      slots_[i] = slot_of(h, id);
-      return id;
-    }
-    if (slot_matches(slot, h) && names_[slot_id(slot)] == name) return slot_id(slot);
+void NameList::push_back(std::string_view name) {
+  std::size_t k = size_ & kMask;
+  if (k == 0 && (size_ >> kShift) == chunks_.size()) {
+    constexpr std::size_t bytes = sizeof(std::string) << kShift;
+    // The first chunk takes ordinary memory: most tables never need a second.
+    void* p = chunks_.empty() ? ::operator new(bytes) : map_huge(bytes);
+    chunks_.push_back(static_cast<std::string*>(p));
+  }
+  new (&chunks_[size_ >> kShift][k]) std::string(name);
+  ++size_;
+}
+
+void NameList::truncate(std::size_t n) {
+  while (size_ > n) {
+    --size_;
+    chunks_[size_ >> kShift][size_ & kMask].~basic_string();
+  }
+  // Chunks left empty are given back, but for the first.
+  std::size_t keep = size_ == 0 ? 1 : ((size_ - 1) >> kShift) + 1;
+  while (chunks_.size() > keep) {
+    munmap(chunks_.back(), sizeof(std::string) << kShift);
+    chunks_.pop_back();
   }
 }
 
-SymbolId SymbolTable::find(std::string_view name) const {
-  if (slots_.empty()) return UINT32_MAX;
-  uint64_t h = name_hash(name);
+NameList::~NameList() {
+  truncate(0);
+  if (!chunks_.empty()) ::operator delete(chunks_[0]);
+}
+
+uint64_t SymbolTable::hash(std::string_view name) {
+  if (name.size() <= kShortName) return mix(key_of(name, 0) * 0x9E3779B97F4A7C15ull);
+  return name_hash(name);
+}
+
+uint64_t SymbolTable::key_of(std::string_view name, uint64_t hash) {
+  if (name.size() <= kShortName) return short_key(name.data(), name.size()) | uint64_t{name.size()} << 56;
+  return hash | kLongTag << 56;
+}
+
+SymbolId SymbolTable::intern(std::string_view name, uint64_t h) {
+  if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
+  const uint64_t key = key_of(name, h);
   std::size_t n = slots_.size();
   for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
-    uint64_t slot = slots_[i];
-    if (slot == 0) return UINT32_MAX;
-    if (slot_matches(slot, h) && names_[slot_id(slot)] == name) return slot_id(slot);
+    Slot& slot = slots_[i];
+    if (slot.id1 == 0) {
+      auto id = static_cast<SymbolId>(names_.size());
+      names_.push_back(name);
+      slot = {key, id + 1};
+      return id;
+    }
+    if (matches(slot, key, name)) return slot.id1 - 1;
+  }
+}
+
+SymbolId SymbolTable::find(std::string_view name, uint64_t h) const {
+  if (slots_.empty()) return UINT32_MAX;
+  const uint64_t key = key_of(name, h);
+  std::size_t n = slots_.size();
+  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
+    const Slot& slot = slots_[i];
+    if (slot.id1 == 0) return UINT32_MAX;
+    if (matches(slot, key, name)) return slot.id1 - 1;
   }
 }
 
 void SymbolTable::rebuild(std::size_t slot_count) {
-  fill_index(slots_, slot_count, names_.size(), [&](std::size_t id) { return name_hash(names_[id]); });
+  MappedArray<Slot> fresh;
+  fresh.resize_zeroed(slot_count);
+  for (std::size_t id = 0; id < names_.size(); ++id) {
+    const std::string& name = names_[id];
+    uint64_t h = hash(name);
+    std::size_t i = first_slot(h, slot_count);
+    while (fresh[i].id1 != 0)
+      if (++i == slot_count) i = 0;
+    fresh[i] = {key_of(name, h), static_cast<uint32_t>(id + 1)};
+  }
+  slots_ = std::move(fresh);
 }
 
-uint64_t SymbolTable::hash(std::string_view name) { return name_hash(name); }
+void SymbolTable::reserve(std::size_t n) {
+  std::size_t want = slots_for(names_.size() + n, slots_.size());
+  if (want != slots_.size()) rebuild(want);
+}
 
 void SymbolTable::prefetch_slot(uint64_t hash) const {
   if (!slots_.empty()) __builtin_prefetch(&slots_[first_slot(hash, slots_.size())]);
 }
 
-SymbolId SymbolTable::likely_id(uint64_t hash) const {
-  std::size_t n = slots_.size();
-  if (n == 0) return UINT32_MAX;
-  for (std::size_t i = first_slot(hash, n);; i = i + 1 == n ? 0 : i + 1) {
-    uint64_t slot = slots_[i];
-    if (slot == 0) return UINT32_MAX;
-    if (slot_matches(slot, hash)) return slot_id(slot);
-  }
-}
-
-void SymbolTable::prefetch_name(SymbolId id) const {
-  if (id < names_.size()) __builtin_prefetch(&names_[id]);
-}
-
 void SymbolTable::truncate(std::size_t size) {
   if (size >= names_.size()) return;
-  names_.resize(size);
+  names_.truncate(size);
   rebuild(slots_.size());
 }
 
@@ -137,8 +222,7 @@ TermStore::TermStore() {
 
 void TermStore::reserve(std::size_t n) {
   nodes_.reserve(nodes_.size() + n);
-  std::size_t want = index_.size();
-  while (too_full(nodes_.size() + n, want)) want *= 2;
+  std::size_t want = slots_for(nodes_.size() + n, index_.size());
   if (want != index_.size()) rebuild_index(want);
 }
 
@@ -163,7 +247,8 @@ double TermStore::number_of(TermId t) const {
   return v;
 }
 
-uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
+// Inlined: every term made or looked up hashes its node once.
+__attribute__((always_inline)) inline uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
   uint64_t h = (static_cast<uint64_t>(a) << 32 | b) * 0x9E3779B97F4A7C15ull;
   h ^= (static_cast<uint64_t>(kind) + 1) * 0xC2B2AE3D27D4EB4Full;
   h ^= h >> 29;
@@ -171,12 +256,8 @@ uint64_t TermStore::hash_of(TermKind kind, uint32_t a, uint32_t b) {
   return h ^ (h >> 32);
 }
 
-void TermStore::prefetch_symbol(SymbolId s) const {
-  if (s < symbol_terms_.size()) __builtin_prefetch(&symbol_terms_[s]);
-}
-
-void TermStore::prefetch_cons_slot(TermId head, TermId tail) const {
-  __builtin_prefetch(&index_[first_slot(hash_of(TermKind::CONS, head, tail), index_.size())]);
+void TermStore::prefetch_slot(TermKind kind, uint32_t a, uint32_t b) const {
+  __builtin_prefetch(&index_[first_slot(hash_of(kind, a, b), index_.size())]);
 }
 
 TermId TermStore::likely_cons(TermId head, TermId tail) const {
@@ -189,6 +270,164 @@ TermId TermStore::likely_cons(TermId head, TermId tail) const {
       __builtin_prefetch(&nodes_[slot_id(slot)]);
       return slot_id(slot);
     }
+  }
+}
+
+// ---- bulk building --------------------------------------------------------------------
+// Building a list of constants looks up each name and then each cell in tables far
+// larger than the cache, and each lookup waits for the one before. For a batch of lists,
+// the passes below work out which entries the build will read or fill and touch them a
+// stage at a time, so that the misses overlap. The passes only read, and what they find
+// about cells is a guess (hashes are not checked against nodes); the build that follows
+// makes everything in order and checks it all.
+
+struct TermStore::Bulk {
+  static constexpr uint32_t kUnknown = UINT32_MAX;
+  struct Element {  // one name of a list of the batch
+    std::string_view name;
+    uint64_t hash;
+    SymbolId symbol;  // its id, if interned already
+    TermId term;      // its constant, if made already
+  };
+  struct List {
+    uint32_t first, count;
+    uint32_t known_cells;  // cells, innermost first, found in the store
+    TermId outer_known;    // the outermost of these (kNil if none)
+  };
+  std::vector<Element> elements;
+  std::vector<List> lists;
+  std::vector<TermId> items;
+  // Symbols and terms the batch will make, as predicted: a small open-addressed map
+  // from a key to the id it will get, emptied for each batch by a new stamp.
+  struct Predicted {
+    uint64_t key;
+    uint32_t id;
+    uint32_t stamp;
+  };
+  std::array<Predicted, 2048> predicted{};
+  uint32_t stamp = 0;
+
+  // The entry for `key`; `inserted` tells whether it is new in this batch.
+  uint32_t& predict(uint64_t key, bool& inserted) {
+    std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 53;
+    for (;; i = (i + 1) & (predicted.size() - 1)) {
+      Predicted& p = predicted[i];
+      if (p.stamp != stamp) {
+        p = {key, kUnknown, stamp};
+        inserted = true;
+        return p.id;
+      }
+      if (p.key == key) {
+        inserted = false;
+        return p.id;
+      }
+    }
+  }
+};
+
+TermStore::~TermStore() = default;
+
+void TermStore::ground_name_lists(const std::string_view* names, const uint32_t* lengths, std::size_t count, TermId* out) {
+  if (!bulk_) bulk_ = std::make_unique<Bulk>();
+  Bulk& b = *bulk_;
+  constexpr uint32_t kUnknown = Bulk::kUnknown;
+  b.lists.clear();
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    b.lists.push_back({static_cast<uint32_t>(total), lengths[k], 0, kNil});
+    total += lengths[k];
+  }
+  b.elements.resize(total);
+  // 1. Hash each name and fetch the slot where its lookup starts.
+  for (std::size_t k = 0; k < total; ++k) {
+    Bulk::Element& e = b.elements[k];
+    e.name = names[k];
+    e.hash = SymbolTable::hash(e.name);
+    symbols_.prefetch_slot(e.hash);
+  }
+  // 2. Symbol ids, exact; fetch their constants.
+  for (Bulk::Element& e : b.elements) {
+    e.symbol = symbols_.find(e.name, e.hash);
+    e.term = kUnknown;
+    if (e.symbol != kUnknown && e.symbol < symbol_terms_.size()) __builtin_prefetch(&symbol_terms_[e.symbol]);
+  }
+  for (Bulk::Element& e : b.elements)
+    if (e.symbol != kUnknown && e.symbol < symbol_terms_.size() && symbol_terms_[e.symbol] != 0) e.term = symbol_terms_[e.symbol];
+  // 3. Cells that exist already, innermost first: each level needs the one below.
+  for (uint32_t level = 0;; ++level) {
+    bool any = false;
+    for (Bulk::List& l : b.lists) {
+      if (l.known_cells != level || level >= l.count) continue;
+      TermId head = b.elements[l.first + l.count - 1 - level].term;
+      if (head == kUnknown) continue;
+      prefetch_slot(TermKind::CONS, head, l.outer_known);
+      any = true;
+    }
+    if (!any) break;
+    for (Bulk::List& l : b.lists) {
+      if (l.known_cells != level || level >= l.count) continue;
+      TermId head = b.elements[l.first + l.count - 1 - level].term;
+      if (head == kUnknown) continue;
+      TermId cell = likely_cons(head, l.outer_known);
+      if (cell == kUnknown) continue;
+      l.outer_known = cell;
+      l.known_cells = level + 1;
+    }
+  }
+  // 4. Replay the order of creation to predict the ids of new symbols and terms, and
+  // fetch the slots where the new ones will be entered.
+  ++b.stamp;
+  uint32_t next_symbol = static_cast<uint32_t>(symbols_.size());
+  uint32_t next_term = static_cast<uint32_t>(nodes_.size());
+  for (const Bulk::List& l : b.lists) {
+    b.items.clear();
+    for (uint32_t k = l.first; k < l.first + l.count; ++k) {
+      const Bulk::Element& e = b.elements[k];
+      bool inserted;
+      SymbolId s = e.symbol;
+      if (s == kUnknown) {  // a new symbol, unless the batch made it already
+        uint32_t& id = b.predict(e.hash, inserted);
+        if (inserted) id = next_symbol++;
+        s = id;
+      }
+      TermId t = e.term;
+      if (t == kUnknown) {
+        uint32_t& id = b.predict(uint64_t{1} << 63 | s, inserted);
+        if (inserted) {
+          id = next_term++;
+          prefetch_slot(TermKind::SYMBOL, s, 0);
+        }
+        t = id;
+      }
+      b.items.push_back(t);
+    }
+    TermId tail = l.outer_known;
+    for (uint32_t level = l.known_cells; level < l.count; ++level) {
+      TermId head = b.items[l.count - 1 - level];
+      bool inserted;
+      uint32_t& id = b.predict(uint64_t{head} << 32 | tail, inserted);
+      if (inserted) {
+        id = next_term++;
+        prefetch_slot(TermKind::CONS, head, tail);
+      }
+      tail = id;
+    }
+  }
+  // 5. The build: each list's names in order, each interned and made a constant, then
+  // its cells innermost first, exactly as intern(), symbol() and ground_list() do.
+  for (std::size_t k = 0; k < count; ++k) {
+    const Bulk::List& l = b.lists[k];
+    b.items.clear();
+    for (uint32_t i = l.first; i < l.first + l.count; ++i) {
+      const Bulk::Element& e = b.elements[i];
+      if (e.term != kUnknown) {
+        b.items.push_back(e.term);
+        continue;
+      }
+      SymbolId s = e.symbol != kUnknown ? e.symbol : symbols_.intern(e.name, e.hash);
+      b.items.push_back(symbol(s));
+    }
+    out[k] = ground_list(b.items.data(), b.items.data() + b.items.size());
   }
 }
 

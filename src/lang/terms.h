@@ -3,7 +3,7 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -16,30 +16,69 @@ namespace chop::lang {
 using SymbolId = uint32_t;
 using TermId = uint32_t;
 
+// The names of a symbol table, in chunks of 2^16 strings that never move (name()
+// hands out references). A large problem has millions of names: a chunk after the
+// first is a 2 MiB mapping of its own on a huge page, filled in order, where a
+// std::deque would fault in its memory 4 KiB at a time.
+class NameList {
+public:
+  NameList() = default;
+  NameList(const NameList&) = delete;
+  NameList& operator=(const NameList&) = delete;
+  ~NameList();
+
+  const std::string& operator[](std::size_t i) const { return chunks_[i >> kShift][i & kMask]; }
+  std::size_t size() const { return size_; }
+  void push_back(std::string_view name);
+  void truncate(std::size_t n);  // forgets the names from n on
+
+private:
+  static constexpr unsigned kShift = 16;
+  static constexpr std::size_t kMask = (std::size_t{1} << kShift) - 1;
+  std::vector<std::string*> chunks_;
+  std::size_t size_ = 0;
+};
+
 class SymbolTable {
 public:
-  SymbolId intern(std::string_view name);
+  SymbolId intern(std::string_view name) { return intern(name, hash(name)); }
+  // As intern(), with `hash` = hash(name) already computed by the caller.
+  SymbolId intern(std::string_view name, uint64_t hash);
   // Returns UINT32_MAX when the name was never interned.
-  SymbolId find(std::string_view name) const;
+  SymbolId find(std::string_view name) const { return find(name, hash(name)); }
+  SymbolId find(std::string_view name, uint64_t hash) const;
   const std::string& name(SymbolId id) const { return names_[id]; }
   std::size_t size() const { return names_.size(); }
   // Forgets every symbol from `size` on (see TermStore::truncate).
   void truncate(std::size_t size);
+  // Makes room for about `n` more names without regrowing the table.
+  void reserve(std::size_t n);
 
-  // Hints for a reader about to intern many names: they only read, and bring into
-  // the cache what intern() will look at (see the builder's prefetching).
   static uint64_t hash(std::string_view name);
+  // A read-only hint for a reader about to intern many names: brings into the cache
+  // the slot where the lookup of a name with this hash starts.
   void prefetch_slot(uint64_t hash) const;
-  // The id in the first slot whose hash matches, names not compared; UINT32_MAX if none.
-  SymbolId likely_id(uint64_t hash) const;
-  void prefetch_name(SymbolId id) const;
 
 private:
+  // A slot of the index (open addressing, linear probing), 12 bytes. A name of up to 7
+  // bytes is kept in the slot itself, so that the lookup of a short name (most names
+  // of a large problem) reads the slot and nothing else; a longer one is kept as its
+  // hash, and compared with the name on a match.
+  struct __attribute__((packed)) Slot {
+    uint64_t key;  // short: the name's bytes, zero-padded, its length in the top byte;
+                   // long: its hash with the top byte kLongTag
+    uint32_t id1;  // the symbol id plus one; 0 marks a free slot
+  };
+  static_assert(sizeof(Slot) == 12);
+  static constexpr std::size_t kShortName = 7;
+  static constexpr uint64_t kLongTag = 0xFF;
+  static uint64_t key_of(std::string_view name, uint64_t hash);
+  bool matches(const Slot& slot, uint64_t key, std::string_view name) const {
+    return slot.key == key && (key >> 56 != kLongTag || names_[slot.id1 - 1] == name);
+  }
   void rebuild(std::size_t slot_count);
-  std::deque<std::string> names_;  // a deque: names keep their address as it grows
-  // Open addressing over symbol ids. A slot holds the upper half of the name's hash
-  // beside the id, so a probe compares names only when the hashes agree; 0 is free.
-  MappedArray<uint64_t> slots_;
+  NameList names_;
+  MappedArray<Slot> slots_;
 };
 
 enum class TermKind : uint8_t {
@@ -65,6 +104,7 @@ struct TermNode {
 class TermStore {
 public:
   TermStore();
+  ~TermStore();
 
   static constexpr TermId kNil = 0;
 
@@ -86,13 +126,13 @@ public:
   // reader that gave up half-way leaves the store as it found it.
   void truncate(std::size_t size, std::size_t symbol_count);
 
-  // Read-only hints for a reader about to build many terms (see SymbolTable).
-  void prefetch_symbol(SymbolId s) const;
-  TermId made_symbol(SymbolId s) const { return s < symbol_terms_.size() ? symbol_terms_[s] : 0; }  // 0: not made yet
-  void prefetch_cons_slot(TermId head, TermId tail) const;
-  // The id in the first slot whose hash matches (head . tail), nodes not compared;
-  // UINT32_MAX if none. Brings that node into the cache.
-  TermId likely_cons(TermId head, TermId tail) const;
+  // Builds lists of constants in bulk, for the initial state of a large problem. For
+  // each k < count, out[k] is the list (c1 ... cn) of the constants of the next
+  // lengths[k] names of `names` (taken as written: no case folding). Every symbol,
+  // constant and cell is made in the order that intern(), symbol() and ground_list()
+  // would make them, list after list; only the table lookups of all the lists are
+  // started together, so that their cache misses overlap.
+  void ground_name_lists(const std::string_view* names, const uint32_t* lengths, std::size_t count, TermId* out);
 
   const TermNode& node(TermId t) const { return nodes_[t]; }
   TermKind kind(TermId t) const { return nodes_[t].kind; }
@@ -114,6 +154,12 @@ private:
   static uint64_t hash_of(TermKind kind, uint32_t a, uint32_t b);
   void rebuild_index(std::size_t slot_count);
   TermId intern(TermKind kind, bool ground, uint32_t a, uint32_t b);
+  void prefetch_slot(TermKind kind, uint32_t a, uint32_t b) const;
+  // The id in the first slot whose hash matches (head . tail), nodes not compared;
+  // UINT32_MAX if none. Brings that node into the cache.
+  TermId likely_cons(TermId head, TermId tail) const;
+  struct Bulk;  // scratch space of ground_name_lists()
+  std::unique_ptr<Bulk> bulk_;
 
   MappedArray<TermNode> nodes_;
   // Open addressing over term ids: a slot holds the upper half of the term's hash
