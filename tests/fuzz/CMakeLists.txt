@@ -9,7 +9,8 @@ add_executable(chop_fuzz_reader
   ${PROJECT_SOURCE_DIR}/src/lang/terms.cpp
   ${PROJECT_SOURCE_DIR}/src/lang/builder.cpp
   ${PROJECT_SOURCE_DIR}/src/lang/printer.cpp
-  ${PROJECT_SOURCE_DIR}/src/lang/checks.cpp)
+  ${PROJECT_SOURCE_DIR}/src/lang/checks.cpp
+  ${PROJECT_SOURCE_DIR}/src/lang/loader.cpp)
 target_include_directories(chop_fuzz_reader PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(chop_fuzz_reader PRIVATE ${CHOP_FUZZ_FLAGS} -g)
 target_link_options(chop_fuzz_reader PRIVATE ${CHOP_FUZZ_FLAGS})

@@ -11,6 +11,7 @@
 #include "diag/diagnostic.h"
 #include "lang/builder.h"
 #include "lang/checks.h"
+#include "lang/loader.h"
 #include "lang/printer.h"
 #include "sexpr/reader.h"
 
@@ -18,14 +19,28 @@ using namespace chop;
 
 namespace {
 
-bool build(lang::Model& model, const std::string& text, bool problem) {
+// Builds through the whole-file tree; `error` receives the rendered message on failure.
+bool build(lang::Model& model, const std::string& text, bool problem, std::string* error = nullptr) {
   diag::DiagnosticSink sink;
   try {
     auto tree = sexpr::read_string("fuzz.jshop", text);
     if (problem) lang::build_problem(model, tree, sink);
     else lang::build_domain(model, tree, sink);
   } catch (const diag::InputError& e) {
-    (void)diag::render(e.diagnostic());
+    std::string message = diag::render(e.diagnostic());
+    if (error) *error = message;
+    return false;
+  }
+  return true;
+}
+
+// Builds a problem the way files are loaded: atom by atom from the text.
+bool build_streaming(lang::Model& model, const std::string& text, std::string* error) {
+  diag::DiagnosticSink sink;
+  try {
+    lang::load_problem_text(model, "fuzz.jshop", text, sink);
+  } catch (const diag::InputError& e) {
+    *error = diag::render(e.diagnostic());
     return false;
   }
   return true;
@@ -42,7 +57,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bool problem = data[0] == 'P' || (data[0] & 1);
   std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
   lang::Model model;
-  if (!build(model, text, problem)) return 0;
+  std::string tree_error;
+  bool built = build(model, text, problem, &tree_error);
+  if (problem) {
+    // The streaming reader must agree with the tree: the same model or the same error.
+    lang::Model streamed;
+    std::string stream_error;
+    bool streamed_ok = build_streaming(streamed, text, &stream_error);
+    if (streamed_ok != built || (!built && stream_error != tree_error) || (built && print(streamed, true) != print(model, true))) {
+      std::fprintf(stderr, "streaming and tree builds differ:\n%s\n---\n%s\n", tree_error.c_str(), stream_error.c_str());
+      std::abort();
+    }
+  }
+  if (!built) return 0;
   diag::DiagnosticSink sink;
   lang::check_model(model, sink, lang::CheckOptions{true});
   for (const auto& d : sink.items()) (void)diag::render(d);
