@@ -222,19 +222,6 @@ inline TermId flat_value(const Cells& cells, uint32_t value, bool var, uint32_t 
 }
 }  // namespace
 
-// ground_check() for a flat goal.
-int Engine::flat_ground_check(const FlatPattern& fp, uint32_t frame) {
-  TermId values[state::State::kInlineArgs];
-  for (uint32_t i = 0; i < fp.arity; ++i) {
-    values[i] = flat_value(cells_, fp.args[i].value, fp.args[i].var, frame, [&](TermId t, uint32_t f) { return deref(t, f); },
-                           [&](TermId t) { return terms_.ground(t); });
-    if (values[i] == kUnbound) return -1;
-  }
-  if (fp.axioms) return -2;
-  ++stats_.atom_checks;
-  return state_.contains(fp.pred, values, fp.arity) ? 1 : 0;
-}
-
 // The truth of a flat filter goal, (not) (p args...), for the current candidate: 1
 // holds, 0 fails, -1 undecided here (the machine proves it). A goal with a variable
 // still unbound is decided only when no atom can match it: its predicate has no

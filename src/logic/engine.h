@@ -143,7 +143,6 @@ private:
   };
   static constexpr uint32_t kNotFlat = UINT32_MAX;
   uint32_t flat_code(TermId pattern);  // 1 + index in flat_patterns_, or kNotFlat
-  int flat_ground_check(const FlatPattern& fp, uint32_t frame);
   bool flat_match(const FlatPattern& fp, uint32_t frame, uint32_t slot);
   int flat_filter(const FlatPattern& fp, uint32_t frame, bool negated);
   // What filter_ahead() needs of a goal, found once and kept in the goal's aux:
