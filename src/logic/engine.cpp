@@ -209,18 +209,22 @@ uint32_t Engine::flat_code(TermId pattern) {
   return flat_index_[pattern] = static_cast<uint32_t>(flat_patterns_.size());
 }
 
-namespace {
 // The ground value of a flat argument in `frame`, or kUnbound when it has none.
-template <typename Cells, typename DerefFn, typename GroundFn>
-inline TermId flat_value(const Cells& cells, uint32_t value, bool var, uint32_t frame, DerefFn deref, GroundFn ground) {
-  if (!var) return value;
+inline TermId Engine::flat_value(const FlatArg& a, uint32_t frame) const {
+  if (!a.var) return a.value;
   if (frame == kFreeFrame) return kUnbound;  // a wildcard of the task network
-  const auto& b = cells[frame + value];
+  const Binding& b = cells_[frame + a.value];
   if (b.term == kUnbound || b.frame == kGroundFrame) return b.term;
-  auto d = deref(b.term, b.frame);
-  return ground(d.term) ? d.term : kUnbound;
+  Deref d = deref(b.term, b.frame);
+  return terms_.ground(d.term) ? d.term : kUnbound;
 }
-}  // namespace
+
+// Whether no atom of `pred` can match a goal whose first argument is `first`
+// (kUnbound when it is not a constant yet).
+bool Engine::no_atom_with_first(lang::SymbolId pred, TermId first) const {
+  if (first == kUnbound || first >= (1u << 29)) return state_.chain_size(pred) == 0;
+  return state_.chain_size(pred, 0, first) == 0;
+}
 
 // The truth of a flat filter goal, (not) (p args...), for the current candidate: 1
 // holds, 0 fails, -1 undecided here (the machine proves it). A goal with a variable
@@ -230,8 +234,7 @@ int Engine::flat_filter(const FlatPattern& fp, uint32_t frame, bool negated) {
   TermId values[state::State::kInlineArgs];
   bool ground = true;
   for (uint32_t i = 0; i < fp.arity; ++i) {
-    values[i] = flat_value(cells_, fp.args[i].value, fp.args[i].var, frame, [&](TermId t, uint32_t f) { return deref(t, f); },
-                           [&](TermId t) { return terms_.ground(t); });
+    values[i] = flat_value(fp.args[i], frame);
     if (values[i] == kUnbound) {
       ground = false;
       break;
@@ -242,9 +245,8 @@ int Engine::flat_filter(const FlatPattern& fp, uint32_t frame, bool negated) {
     ++stats_.atom_checks;
     return state_.contains(fp.pred, values, fp.arity) != negated ? 1 : 0;
   }
-  bool absent = fp.arity == 0 || values[0] == kUnbound || values[0] >= (1u << 29) ? state_.chain_size(fp.pred) == 0
-                                                                                  : state_.chain_size(fp.pred, 0, values[0]) == 0;
-  if (!absent) return -1;
+  // Not ground, so arity >= 1 and values[0] is set (maybe to kUnbound).
+  if (!no_atom_with_first(fp.pred, values[0])) return -1;
   return negated ? 1 : 0;
 }
 
@@ -546,8 +548,8 @@ bool Engine::surely_absent(TermId pattern, uint32_t frame) {
   Deref args = deref(terms_.tail(pattern), frame);
   if (terms_.kind(args.term) != TermKind::CONS) return false;
   Deref first = deref(terms_.head(args.term), args.frame);
-  if ((first.frame != kGroundFrame && !terms_.ground(first.term)) || first.term >= (1u << 29)) return state_.chain_size(pred) == 0;
-  return state_.chain_size(pred, 0, first.term) == 0;
+  bool constant = first.frame == kGroundFrame || terms_.ground(first.term);
+  return no_atom_with_first(pred, constant ? first.term : kUnbound);
 }
 
 uint32_t Engine::prove_atom(TermId pattern, uint32_t frame, uint32_t cont) {

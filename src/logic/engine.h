@@ -145,6 +145,8 @@ private:
   uint32_t flat_code(TermId pattern);  // 1 + index in flat_patterns_, or kNotFlat
   bool flat_match(const FlatPattern& fp, uint32_t frame, uint32_t slot);
   int flat_filter(const FlatPattern& fp, uint32_t frame, bool negated);
+  TermId flat_value(const FlatArg& a, uint32_t frame) const;
+  bool no_atom_with_first(lang::SymbolId pred, TermId first) const;
   // What filter_ahead() needs of a goal, found once and kept in the goal's aux:
   // kNoFilter, or the flat code of its atom (kFlatNone when not flat) | kNegated.
   uint32_t filter_code(const Expr& e);
