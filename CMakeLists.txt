@@ -31,6 +31,18 @@ option(CHOP_BUILD_ROS "Build the ROS 1 node chop_ros (needs Debian's ROS package
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
+
+# mold, when installed, links chop's ~80 programs in a fraction of ld.bfd's time; with the
+# sanitizers' debug information, linking is a large share of the test command's build.
+find_program(CHOP_MOLD mold)
+if(CHOP_MOLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=mold CHOP_LINKER_TAKES_MOLD)
+endif()
+option(CHOP_USE_MOLD "Link chop's own programs with mold (on when mold is installed)" ${CHOP_LINKER_TAKES_MOLD})
+if(CHOP_USE_MOLD)
+  add_link_options(-fuse-ld=mold)
+endif()
 if(CHOP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

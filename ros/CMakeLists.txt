@@ -16,6 +16,10 @@ set(BUILD_SHARED_LIBS ON)
 set(ENV{ROS_LANG_DISABLE} "genlisp")
 set(CHOP_ROS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Not catkin's setup.sh family and .catkin marker at the install prefix's root: chop is
+# installed into ordinary prefixes (/usr/local, a user's folder), not into a ROS workspace.
+set(CATKIN_INSTALL_INTO_PREFIX_ROOT FALSE)
+
 # Included once here; the packages' own find_package(catkin ...) calls reuse it.
 find_package(catkin REQUIRED)
 add_subdirectory(chop_msgs)

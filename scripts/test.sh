@@ -12,7 +12,9 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 summary=()
 for config in release asan; do
   flags=(-DCMAKE_BUILD_TYPE=Release)
-  [ "$config" = asan ] && flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHOP_SANITIZE=ON)
+  # -O1 and line tables only (-g1): what the sanitizers' authors advise, and a third less
+  # compile time than -O2 -g; reports still name file and line.
+  [ "$config" = asan ] && flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCHOP_SANITIZE=ON)
   echo "== $config build"
   # Tests and tools on explicitly: a cache left by another configure cannot turn them off.
   cmake -S . -B "build/$config" -G Ninja "${flags[@]}" "${launcher[@]}" \
