@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -128,7 +129,8 @@ JournalContents read_journal(const std::string& path) {
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::string text = ss.str();
+  text.resize(std::min(text.size(), text.find('\0')));  // the zeros ahead of the last line
   std::size_t pos = 0;
   uint32_t line_no = 0;
   while (pos < text.size()) {
@@ -190,39 +192,110 @@ void replay_journal(Executive& ex, const std::string& path, const JournalContent
   }
 }
 
+namespace {
+
+// Zeros kept ahead of the last line: a quarter of the journal, from 1 to 16 MiB, so a
+// new file costs little and a long run extends it rarely.
+uint64_t zeros_ahead(uint64_t written) { return std::clamp<uint64_t>(written / 4, 1 << 20, 16 << 20); }
+
+}  // namespace
+
 JournalWriter::~JournalWriter() {
-  if (fd_ >= 0) ::close(fd_);
+  try {
+    close();
+  } catch (const std::system_error&) {
+    // Nothing to tell anyone any more: every acknowledged line was flushed when it was acknowledged.
+  }
+}
+
+void JournalWriter::fail(const char* what) const {
+  throw std::system_error(errno, std::generic_category(), std::string(what) + " the journal '" + path_ + "'");
 }
 
 void JournalWriter::open(const std::string& path, uint64_t good_bytes) {
   path_ = path;
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
-  if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "cannot open the journal '" + path + "'");
-  // A torn last line is cut off, so the next line starts on a line of its own.
-  if (::ftruncate(fd_, static_cast<off_t>(good_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0 || ::fdatasync(fd_) != 0)
-    throw std::system_error(errno, std::generic_category(), "cannot prepare the journal '" + path + "'");
+  if (fd_ < 0) fail("cannot open");
+  // A torn last line, and whatever a killed server left after it, is cut off, so the
+  // next line starts on a line of its own and only zeros follow it.
+  if (::ftruncate(fd_, static_cast<off_t>(good_bytes)) != 0) fail("cannot prepare");
   written_ = good_bytes;
+  allocated_ = good_bytes;
+  zero_fill(good_bytes, good_bytes + zeros_ahead(good_bytes));
+  if (::fdatasync(fd_) != 0) fail("cannot prepare");
   synced_ = good_bytes;
 }
 
+void JournalWriter::zero_fill(uint64_t from, uint64_t to) {
+  static const std::vector<char> zeros(1 << 16, '\0');
+  for (uint64_t at = from; at < to;) {
+    const std::size_t n = static_cast<std::size_t>(std::min<uint64_t>(zeros.size(), to - at));
+    const ssize_t put = ::pwrite(fd_, zeros.data(), n, static_cast<off_t>(at));
+    if (put < 0 && errno == EINTR) continue;
+    if (put <= 0) fail("cannot preallocate");
+    at += static_cast<uint64_t>(put);
+  }
+  allocated_ = std::max(allocated_, to);
+}
+
 uint64_t JournalWriter::write(const Op& op) {
-  std::string line = op_line(op) + "\n";
+  const std::string line = op_line(op) + "\n";
+  std::lock_guard<std::mutex> lock(write_mutex_);
+  const uint64_t at = written_;
+  // Running short of zeros: more, past the lines, so the flushes after the next one
+  // again have no length to record.
+  if (allocated_ < at + line.size() + (1 << 16)) zero_fill(allocated_, at + line.size() + zeros_ahead(at));
   std::size_t done = 0;
   while (done < line.size()) {
-    ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    const ssize_t n = ::pwrite(fd_, line.data() + done, line.size() - done, static_cast<off_t>(at + done));
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::system_error(errno, std::generic_category(), "cannot write the journal '" + path_ + "'");
+    if (n <= 0) fail("cannot write");
     done += static_cast<std::size_t>(n);
   }
-  return written_ += line.size();
+  return written_ = at + line.size();
+}
+
+uint64_t JournalWriter::synced() const {
+  std::lock_guard<std::mutex> lock(sync_mutex_);
+  return synced_;
 }
 
 void JournalWriter::sync_through(uint64_t offset) {
-  std::lock_guard<std::mutex> lock(sync_mutex_);
-  if (fd_ < 0 || synced_ >= offset) return;  // a flush that started after our write covered it
-  const uint64_t target = written_;
-  if (::fdatasync(fd_) != 0) throw std::system_error(errno, std::generic_category(), "cannot flush the journal '" + path_ + "'");
-  synced_ = target;
+  std::unique_lock<std::mutex> lock(sync_mutex_);
+  while (fd_ >= 0 && synced_ < offset) {
+    if (flushing_) {  // the flush under way may not cover us; the next one will
+      synced_cv_.wait(lock);
+      continue;
+    }
+    flushing_ = true;
+    const uint64_t target = written_;  // every line up to here is written whole
+    lock.unlock();
+    const int rc = ::fdatasync(fd_);
+    const int error = errno;
+    lock.lock();
+    flushing_ = false;
+    if (rc == 0) synced_ = std::max(synced_, target);
+    synced_cv_.notify_all();
+    if (rc != 0) {
+      errno = error;
+      fail("cannot flush");
+    }
+  }
+}
+
+void JournalWriter::close() {
+  if (fd_ < 0) return;
+  sync_through(written_);
+  // A journal left by a clean stop is plain JSON lines, without the zeros.
+  std::lock_guard<std::mutex> lock(write_mutex_);
+  const bool cut = ::ftruncate(fd_, static_cast<off_t>(written_.load())) == 0 && ::fdatasync(fd_) == 0;
+  const int error = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (!cut) {
+    errno = error;
+    fail("cannot close");
+  }
 }
 
 }  // namespace chop::serve

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -52,8 +53,10 @@ struct JournalContents {
   uint64_t good_bytes = 0;             // the length up to the end of the last whole line
   bool torn_tail = false;              // the last line had no newline: a write cut short
 };
-// Reads a journal; a missing file is an empty journal. A torn last line is left out
-// (torn_tail); any other bad line throws chop::Error with its line number.
+// Reads a journal; a missing file is an empty journal. The lines end at the first zero
+// byte: a running server keeps zeros written ahead of its last line (see JournalWriter),
+// and a server that was killed leaves them. A torn last line is left out (torn_tail);
+// any other bad line throws chop::Error with its line number.
 JournalContents read_journal(const std::string& path);
 
 // Applies one op to the executive at its time, as the live server does. For SUBMIT and
@@ -68,32 +71,48 @@ void replay_journal(Executive& ex, const std::string& path, const JournalContent
 // Appends lines to a journal file, each written whole, and makes them durable with
 // fdatasync. Writing and flushing are apart so that calls answered together share one
 // flush (group commit): a call writes its line under the executive's mutex, in order,
-// then waits, without that mutex, until a flush covers it.
+// then waits, without that mutex, until a flush covers it. One waiter at a time flushes
+// everything written so far; those that wrote meanwhile wait for the next flush.
+//
+// The file is kept filled with zero bytes ahead of the last line (preallocated), and
+// lines overwrite the zeros: an fdatasync then has only data to write, not the file's
+// new length, so it does not wait for the file system's journal (and the other
+// programs' writes it carries). A clean close cuts the zeros off again.
 class JournalWriter {
 public:
   JournalWriter() = default;
-  ~JournalWriter();
+  ~JournalWriter();  // close()s, ignoring errors
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
-  // Opens (creating with mode 0600) and cuts the file at `good_bytes`, dropping a torn
-  // tail. Throws std::system_error.
+  // Opens (creating with mode 0600), cuts the file at `good_bytes`, dropping a torn
+  // tail, and preallocates. Throws std::system_error.
   void open(const std::string& path, uint64_t good_bytes);
   bool is_open() const { return fd_ >= 0; }
-  // Writes the line (not yet durable); returns the journal's length after it.
-  // Throws std::system_error.
+  // Writes the line (not yet durable); returns the journal's length after it. Callers
+  // write one at a time (under the executive's mutex). Throws std::system_error.
   uint64_t write(const Op& op);
   // Returns once every byte up to `offset` is on disk. Throws std::system_error.
   void sync_through(uint64_t offset);
   uint64_t written() const { return written_; }
+  uint64_t synced() const;
   // write() and sync_through() at once.
   void append(const Op& op) { sync_through(write(op)); }
+  // Flushes, cuts the preallocated zeros off and closes. Throws std::system_error.
+  void close();
 
 private:
+  void zero_fill(uint64_t from, uint64_t to);   // throws std::system_error
+  void fail(const char* what) const;            // throws std::system_error from errno
+
   int fd_ = -1;
   std::string path_;
   std::atomic<uint64_t> written_{0};
-  uint64_t synced_ = 0;
-  std::mutex sync_mutex_;
+  uint64_t allocated_ = 0;   // the file's length: zeros from written_ up to here
+  uint64_t synced_ = 0;      // under sync_mutex_
+  bool flushing_ = false;    // a waiter is in fdatasync; under sync_mutex_
+  std::mutex write_mutex_;
+  mutable std::mutex sync_mutex_;
+  std::condition_variable synced_cv_;
 };
 
 }  // namespace chop::serve

@@ -21,6 +21,22 @@ namespace {
 
 std::atomic<bool> g_stopping{false};
 constexpr std::size_t MAX_BODY = 1 << 20;  // 1 MiB
+// A stream writes at most this often: the events of a burst go out as one write. Woken
+// once per event, 100 streams at 1,000 calls a second took the two cores from the calls.
+constexpr auto STREAM_INTERVAL = std::chrono::milliseconds(20);
+
+// Holds one of the worker threads' places for an /events stream while the stream lives
+// (the stream's provider owns it); released however the stream ends.
+class StreamSlot {
+public:
+  explicit StreamSlot(std::atomic<int>& live) : live_(live) {}
+  ~StreamSlot() { --live_; }
+  StreamSlot(const StreamSlot&) = delete;
+  StreamSlot& operator=(const StreamSlot&) = delete;
+
+private:
+  std::atomic<int>& live_;
+};
 
 std::string random_hex(std::size_t bytes) {
   std::ifstream in("/dev/urandom", std::ios::binary);
@@ -33,6 +49,15 @@ std::string random_hex(std::size_t bytes) {
     out += digits[c & 15];
   }
   return out;
+}
+
+Diagnostic plain_error(const std::string& message) {
+  Diagnostic d;
+  d.severity = "error";
+  d.file = "request";
+  d.message = message;
+  d.rendered = "error: " + message + "\n";
+  return d;
 }
 
 Call to_call(const httplib::Request& req) {
@@ -56,8 +81,9 @@ void send(const Reply& r, httplib::Response& res) {
 
 // The server-sent-events stream: the events still in the buffer after the client's
 // Last-Event-ID (or ?after=N), then each new one as it happens.
-void stream_events(Service& service, const httplib::Request& req, httplib::Response& res) {
+void stream_events(Service& service, const httplib::Request& req, httplib::Response& res, std::shared_ptr<StreamSlot> slot) {
   auto last = std::make_shared<uint64_t>(0);
+  auto next_write = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
   std::string from = req.get_header_value("Last-Event-ID");
   if (from.empty() && req.has_param("after")) from = req.get_param_value("after");
   try {
@@ -67,7 +93,8 @@ void stream_events(Service& service, const httplib::Request& req, httplib::Respo
   }
   res.set_header("Cache-Control", "no-store");
   res.set_header("X-Accel-Buffering", "no");
-  res.set_chunked_content_provider("text/event-stream", [&service, last](std::size_t, httplib::DataSink& sink) {
+  res.set_chunked_content_provider("text/event-stream", [&service, last, next_write, slot](std::size_t, httplib::DataSink& sink) {
+    std::this_thread::sleep_until(*next_write);
     bool lost = false;
     auto events = service.events_after(*last, 10'000, lost);
     std::string out;
@@ -78,6 +105,7 @@ void stream_events(Service& service, const httplib::Request& req, httplib::Respo
     }
     if (out.empty()) out = ": keep-alive\n\n";
     if (g_stopping) return false;
+    *next_write = std::chrono::steady_clock::now() + STREAM_INTERVAL;
     return sink.write(out.data(), out.size());
   });
 }
@@ -148,7 +176,7 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
   service.set_clock([offset, started] { return offset + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); });
 
   httplib::Server svr;
-  const int threads = std::max(4, options.threads);
+  const int threads = std::max(20, options.threads);
   svr.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   svr.set_payload_max_length(MAX_BODY);
   svr.set_keep_alive_max_count(100'000);
@@ -165,13 +193,24 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
       std::_Exit(40);
     }
   };
-  svr.Get("/events", [&service](const httplib::Request& req, httplib::Response& res) {
+  // Each live stream holds a worker thread; a quarter of them (at least 16) is kept for
+  // the calls, so streams never starve the robot's calls: one too many gets 503.
+  const int max_streams = threads - std::max(16, threads / 4);
+  std::atomic<int> live_streams{0};
+  svr.Get("/events", [&service, &live_streams, max_streams](const httplib::Request& req, httplib::Response& res) {
     Call c = to_call(req);
     if (!service.authorized(c, true)) {
       send(service.handle(c), res);  // the 401 reply
       return;
     }
-    stream_events(service, req, res);
+    if (live_streams.fetch_add(1) >= max_streams) {
+      --live_streams;
+      res.status = 503;
+      res.set_header("Retry-After", "5");
+      res.set_content(error_json(plain_error("all " + std::to_string(max_streams) + " /events streams are taken (raise --threads)")), "application/json");
+      return;
+    }
+    stream_events(service, req, res, std::make_shared<StreamSlot>(live_streams));
   });
   for (const char* m : {"GET", "POST", "DELETE", "PUT", "PATCH"}) {
     std::string method = m;
@@ -187,12 +226,7 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
     std::string message = res.status == 413 ? "the body is larger than 1 MiB"
                           : res.status == 400 ? "the request could not be read (a POST with no body needs 'Content-Length: 0')"
                                               : "the request could not be read (HTTP " + std::to_string(res.status) + ")";
-    Diagnostic d;
-    d.severity = "error";
-    d.file = "request";
-    d.message = message;
-    d.rendered = "error: " + message + "\n";
-    res.set_content(error_json(d), "application/json");
+    res.set_content(error_json(plain_error(message)), "application/json");
   });
 
   int port = options.port;

@@ -1,5 +1,6 @@
 # chop serve: the API against its contract (docs/serve-api.yaml), refusals, tokens,
-# leases and the journal; the crash test (SIGKILL at random moments, 200 times); the
+# leases and the journal; the crash tests (SIGKILL at random moments, 200 times, and 60
+# times under concurrent clients); the
 # live page in headless Chromium. Python 3 standard library, python3-yaml and
 # python3-jsonschema; the page test uses node with puppeteer-core.
 find_package(Python3 COMPONENTS Interpreter)
@@ -10,8 +11,10 @@ endif()
 set(CHOP_SERVE_TEST_ENV "CHOP_TOOL=$<TARGET_FILE:chop_tool>;CHOP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 add_test(NAME serve.api COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/api_test.py)
 add_test(NAME serve.crash COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/crash_test.py)
-set_tests_properties(serve.api serve.crash PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
-set_tests_properties(serve.crash PROPERTIES TIMEOUT 600)
+# The group commit under SIGKILL: 8 clients submitting at once and a robot, 60 kills.
+add_test(NAME serve.crash_concurrent COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_crash_test.py)
+set_tests_properties(serve.api serve.crash serve.crash_concurrent PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
+set_tests_properties(serve.crash serve.crash_concurrent PROPERTIES TIMEOUT 600)
 
 # The live page in headless Chromium (puppeteer-core from tests/serve/browser/package-lock.json).
 find_program(CHOP_NPM npm)

@@ -8,7 +8,7 @@ import subprocess
 import time
 import unittest
 
-from serve_support import Contract, Server, TOOL, home_args, tempdir
+from serve_support import Contract, Server, TOOL, home_args, journal_lines, tempdir
 
 CONTRACT = Contract()
 
@@ -74,8 +74,7 @@ class HappyPaths(ServeCase):
         kinds = self.call("GET", "/task-kinds", expect=200)[2]["kinds"]
         self.assertIn({"name": "emergency_fall", "arity": 1, "category": "emergency", "rank": 1, "table_time": 5.0}, kinds)
         self.call("GET", "/health", expect=200)
-        with open(self.journal) as f:
-            ops = [json.loads(line)["op"] for line in f]
+        ops = [line["op"] for line in journal_lines(self.journal)]
         self.assertEqual(ops, ["next", "failed", "world", "submit", "cancel"])
 
     def test_idempotency_key_applies_once(self):
@@ -231,8 +230,7 @@ class Leases(unittest.TestCase):
             self.assertEqual(s.call("GET", "/requests/0")[2]["failures"], 1)
             b = s.call("POST", "/actions/next")[2]
             self.assertGreater(b["id"], a["id"])
-            with open(journal) as f:
-                lines = [json.loads(line) for line in f]
+            lines = journal_lines(journal)
             self.assertEqual(lines[1]["op"], "failed")
             self.assertTrue(lines[1]["why"].startswith("lease expired"))
         finally:
@@ -308,8 +306,11 @@ class Journal(unittest.TestCase):
         s = Server(d, journal=journal)
         s.call("POST", "/requests", {"task": "(open_tv tv)"})
         s.kill()
-        with open(journal, "a") as f:
-            f.write('{"t": 9, "op": "subm')
+        with open(journal, "r+b") as f:  # a line cut short where the next one was going, before the zeros
+            end = f.read().find(b"\0")
+            self.assertGreater(end, 0, "a running server keeps zeros written ahead of its last line")
+            f.seek(end)
+            f.write(b'{"t": 9, "op": "subm')
         s = Server(d, journal=journal)
         try:
             self.assertIn("written only in part", s.err_text())

@@ -164,5 +164,13 @@ def skip(why):
     sys.exit(1 if os.environ.get("CI") == "true" else 77)
 
 
+def journal_lines(path):
+    """The journal's lines, parsed: up to the zero bytes that a running (or killed) server
+    keeps written ahead of its last line."""
+    with open(path, "rb") as f:
+        data = f.read().split(b"\0", 1)[0]
+    return [json.loads(line) for line in data.decode().splitlines()]
+
+
 def tempdir():
     return tempfile.mkdtemp(prefix="chop-serve-test-")
