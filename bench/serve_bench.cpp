@@ -2,10 +2,14 @@
 //  1. POST /requests latency, 16 clients together sending 1,000 requests/s (paced);
 //  2. the time from an action's done to the next action, with 50 open requests;
 //  3. 1. again while 100 /events streams are open and read;
-//  4. the server's memory (VmRSS) as 100,000 requests are submitted and run to done.
+//  4. the server's memory (VmRSS) as 100,000 requests are submitted and run to done;
+//  and, with --flush-probe DIR, first the disk's own cost: one fdatasync of one line in a
+//  file like the journal (preallocated), which every acknowledged call waits for.
 // Every loop is bounded in count and time; only 127.0.0.1 is used.
-//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N]
+//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--flush-probe DIR]
+#include <fcntl.h>
 #include <httplib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -43,6 +47,32 @@ long rss_kib(int pid) {
   while (std::getline(f, line))
     if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
   return -1;
+}
+
+// fdatasync after each of `lines` lines written over zeros in DIR/flush-probe: the least
+// a journaled call can cost.
+void flush_probe(const std::string& dir, int lines) {
+  const std::string path = dir + "/flush-probe";
+  int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    std::perror(path.c_str());
+    return;
+  }
+  const std::string zeros(1 << 20, '\0');
+  const std::string line = std::string(110, 'x') + "\n";
+  bool ok = ::write(fd, zeros.data(), zeros.size()) == static_cast<ssize_t>(zeros.size()) && ::fdatasync(fd) == 0;
+  std::vector<double> lat;
+  for (int i = 0; ok && i < lines; ++i) {
+    ok = ::pwrite(fd, line.data(), line.size(), static_cast<off_t>(i * line.size())) == static_cast<ssize_t>(line.size());
+    auto t = Clock::now();
+    ok = ok && ::fdatasync(fd) == 0;
+    lat.push_back(ms_since(t));
+  }
+  ::close(fd);
+  ::unlink(path.c_str());
+  if (!ok) std::perror("flush probe");
+  std::printf("fdatasync of one line (the disk alone), %zu samples: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n", lat.size(), percentile(lat, 0.5),
+              percentile(lat, 0.99), percentile(lat, 1.0));
 }
 
 const char* const TASKS[] = {"(open_tv tv)", "(send_water person1)"};
@@ -131,12 +161,15 @@ int main(int argc, char** argv) {
   s.pid = std::atoi(argv[3]);
   int requests = 10'000, memory_requests = 100'000;
   double rate = 1000;
+  std::string probe_dir;
   for (int i = 4; i + 1 < argc; i += 2) {
     std::string k = argv[i];
     if (k == "--requests") requests = std::atoi(argv[i + 1]);
     if (k == "--rate") rate = std::atof(argv[i + 1]);
     if (k == "--memory-requests") memory_requests = std::atoi(argv[i + 1]);
+    if (k == "--flush-probe") probe_dir = argv[i + 1];
   }
+  if (!probe_dir.empty()) flush_probe(probe_dir, 300);
   std::printf("server RSS at start: %ld KiB\n", rss_kib(s.pid));
 
   int errors = 0;

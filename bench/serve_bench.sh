@@ -14,5 +14,6 @@ pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
 for _ in $(seq 100); do grep -q listening "$work/out" 2>/dev/null && break; sleep 0.05; done
 port="$(sed -n 's/.*127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/out" | head -1)"
-"$build/bench/serve_bench" "$port" "$work/token" "$pid" "$@"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+"$build/bench/serve_bench" "$port" "$work/token" "$pid" --flush-probe "$work" "$@"
 [ -f "$work/journal" ] && echo "journal: $(wc -l < "$work/journal") lines, $(du -k "$work/journal" | cut -f1) KiB" || echo "no journal"

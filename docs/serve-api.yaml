@@ -138,6 +138,7 @@ paths:
       responses:
         "200": {description: the stream, content: {text/event-stream: {schema: {type: string}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "503": {description: "every stream place is taken (the worker threads less those kept for calls; see --threads); Retry-After says when to try again", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
   /:
     get:
       summary: The live page (HTML); ?token=... sets an HttpOnly SameSite=Strict cookie and redirects to /

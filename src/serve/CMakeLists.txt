@@ -11,3 +11,6 @@ add_library(chop_serve STATIC
 add_library(chop::serve ALIAS chop_serve)
 target_include_directories(chop_serve PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(chop_serve PUBLIC chop::chop PRIVATE PkgConfig::CPP_HTTPLIB Threads::Threads chop_warnings)
+# httplib listens with a backlog of 5: 100 /events clients and 16 callers connecting at
+# once overflowed it, and a dropped connection waits a second for its SYN to be resent.
+target_compile_definitions(chop_serve PRIVATE CPPHTTPLIB_LISTEN_BACKLOG=256)

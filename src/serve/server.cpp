@@ -23,7 +23,18 @@ std::atomic<bool> g_stopping{false};
 constexpr std::size_t MAX_BODY = 1 << 20;  // 1 MiB
 // A stream writes at most this often: the events of a burst go out as one write. Woken
 // once per event, 100 streams at 1,000 calls a second took the two cores from the calls.
+// Each stream writes in its own slot of the interval (streams joining at once would
+// otherwise wake together, 100 threads at a time, and hold the calls up meanwhile).
 constexpr auto STREAM_INTERVAL = std::chrono::milliseconds(20);
+constexpr int STREAM_SLOTS = 20;
+std::atomic<int> g_stream_count{0};
+
+// The first moment after `now` at this stream's phase of the interval: a stream writes
+// at most once an interval, at its phase.
+std::chrono::steady_clock::time_point next_slot(std::chrono::steady_clock::time_point now, std::chrono::steady_clock::duration phase) {
+  const auto since = (now - phase).time_since_epoch();
+  return std::chrono::steady_clock::time_point(phase) + (since / STREAM_INTERVAL + 1) * STREAM_INTERVAL;
+}
 
 // Holds one of the worker threads' places for an /events stream while the stream lives
 // (the stream's provider owns it); released however the stream ends.
@@ -84,6 +95,7 @@ void send(const Reply& r, httplib::Response& res) {
 void stream_events(Service& service, const httplib::Request& req, httplib::Response& res, std::shared_ptr<StreamSlot> slot) {
   auto last = std::make_shared<uint64_t>(0);
   auto next_write = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  const std::chrono::steady_clock::duration phase = STREAM_INTERVAL * (g_stream_count++ % STREAM_SLOTS) / STREAM_SLOTS;
   std::string from = req.get_header_value("Last-Event-ID");
   if (from.empty() && req.has_param("after")) from = req.get_param_value("after");
   try {
@@ -93,7 +105,7 @@ void stream_events(Service& service, const httplib::Request& req, httplib::Respo
   }
   res.set_header("Cache-Control", "no-store");
   res.set_header("X-Accel-Buffering", "no");
-  res.set_chunked_content_provider("text/event-stream", [&service, last, next_write, slot](std::size_t, httplib::DataSink& sink) {
+  res.set_chunked_content_provider("text/event-stream", [&service, last, next_write, phase, slot](std::size_t, httplib::DataSink& sink) {
     std::this_thread::sleep_until(*next_write);
     bool lost = false;
     auto events = service.events_after(*last, 10'000, lost);
@@ -105,7 +117,7 @@ void stream_events(Service& service, const httplib::Request& req, httplib::Respo
     }
     if (out.empty()) out = ": keep-alive\n\n";
     if (g_stopping) return false;
-    *next_write = std::chrono::steady_clock::now() + STREAM_INTERVAL;
+    *next_write = next_slot(std::chrono::steady_clock::now(), phase);
     return sink.write(out.data(), out.size());
   });
 }

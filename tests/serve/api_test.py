@@ -1,6 +1,7 @@
 """`chop serve`: the API's happy paths, every refusal (4xx, nothing changed), the bearer
 token on every route, leases, and the journal replayed at restart and by `chop run`.
 Every reply is checked against docs/serve-api.yaml."""
+import http.client
 import json
 import os
 import stat
@@ -99,6 +100,50 @@ class HappyPaths(ServeCase):
                 events.append(json.loads(line[6:]))
         conn.close()
         self.assertEqual([(e["kind"], e["request"]) for e in events], [("arrive", 0), ("arrive", 1)])
+
+
+class Streams(unittest.TestCase):
+    """Live /events streams each hold a worker thread; they must never take the last ones
+    the robot's calls need."""
+
+    def open_stream(self, s):
+        conn = http.client.HTTPConnection("127.0.0.1", s.port, timeout=5)
+        conn.request("GET", "/events", headers={"Authorization": "Bearer " + s.token})
+        return conn, conn.getresponse()
+
+    def test_streams_leave_threads_for_calls(self):
+        d = tempdir()
+        s = Server(d, extra=["--threads", "20"])  # 20 threads: 16 kept for calls, 4 for streams
+        streams = []
+        try:
+            for _ in range(4):
+                conn, r = self.open_stream(s)
+                self.assertEqual(r.status, 200)
+                streams.append(conn)
+            conn, r = self.open_stream(s)
+            body = json.loads(r.read())
+            conn.close()
+            CONTRACT.check("GET", "/events", r.status, body, r.getheader("Content-Type"))
+            self.assertEqual((r.status, r.getheader("Retry-After")), (503, "5"))
+            self.assertIn("raise --threads", body["error"]["message"])
+            for i in range(12):  # the calls go on while every stream place is taken
+                self.assertEqual(s.call("POST", "/requests", {"task": "(open_tv tv)"})[0], 201)
+            streams.pop().close()
+            deadline = time.time() + 5
+            while True:  # the closed stream's place comes back once its next write fails
+                s.call("POST", "/requests", {"task": "(open_tv tv)"})
+                conn, r = self.open_stream(s)
+                if r.status == 200 or time.time() > deadline:
+                    break
+                r.read()
+                conn.close()
+                time.sleep(0.05)
+            self.assertEqual(r.status, 200, "a stream's place is given back when it ends")
+            streams.append(conn)
+        finally:
+            for c in streams:
+                c.close()
+            s.stop()
 
 
 class Refusals(ServeCase):
@@ -265,6 +310,10 @@ class Journal(unittest.TestCase):
         self.morning(s)
         before = [s.call("GET", p)[2] for p in ("/requests", "/plan")]
         s.kill()
+        with open(journal, "rb") as f:
+            self.assertIn(b"\0", f.read(), "a killed server leaves the zeros written ahead of its last line")
+        r = run_tool("run", *home_args(), "--journal", journal)
+        self.assertEqual(r.returncode, 0, "chop run reads a killed server's journal: " + r.stderr)
         s = Server(d, journal=journal)
         # The same morning on a server that never stopped.
         d2 = tempdir()

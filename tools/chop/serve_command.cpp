@@ -37,7 +37,7 @@ Command serve_command() {
     a->app->add_option("--token-file", a->server.token_file, "File with the bearer token; created with a new token (mode 0600) when missing. Default: a new file, printed");
     a->app->add_option("--lease-min", a->server.lease_min, "Shortest lease of an action, in seconds")->default_str("30");
     a->app->add_option("--lease-factor", a->server.lease_factor, "An action's lease is this many times its expected duration (at least --lease-min)")->default_str("3");
-    a->app->add_option("--threads", a->server.threads, "Connections served at once (each live /events stream holds one)")->default_str("160");
+    a->app->add_option("--threads", a->server.threads, "Connections served at once (at least 20); each live /events stream holds one, and a quarter (at least 16) is kept for calls")->default_str("160");
     a->app->add_option("--order", a->order,
                        "Inside each category, table: shorter table time first; optimal: at each replan, least total lateness, "
                        "then least total waiting, from where the robot is (as chop run --order optimal). Replay a journal with "
