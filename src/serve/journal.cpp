@@ -1,6 +1,7 @@
 #include "serve/journal.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -194,9 +195,12 @@ void replay_journal(Executive& ex, const std::string& path, const JournalContent
 
 namespace {
 
-// Zeros kept ahead of the last line: a quarter of the journal, from 1 to 16 MiB, so a
+// Zeros kept ahead of the last line: a quarter of the journal, from 1 to 64 MiB, so a
 // new file costs little and a long run extends it rarely.
-uint64_t zeros_ahead(uint64_t written) { return std::clamp<uint64_t>(written / 4, 1 << 20, 16 << 20); }
+uint64_t zeros_ahead(uint64_t written) { return std::clamp<uint64_t>(written / 4, 1 << 20, 64 << 20); }
+// The preallocator extends in pieces this large, each flushed on its own, so that no
+// call's flush has to carry megabytes of zeros.
+constexpr uint64_t ZERO_PIECE = 128 << 10;
 
 }  // namespace
 
@@ -212,18 +216,40 @@ void JournalWriter::fail(const char* what) const {
   throw std::system_error(errno, std::generic_category(), std::string(what) + " the journal '" + path_ + "'");
 }
 
+uint64_t JournalWriter::dirty_end(uint64_t from, uint64_t size) const {
+  std::vector<char> buf(1 << 16);
+  uint64_t end = from;
+  for (uint64_t at = from; at < size;) {
+    const ssize_t n = ::pread(fd_, buf.data(), static_cast<std::size_t>(std::min<uint64_t>(buf.size(), size - at)), static_cast<off_t>(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("cannot read");
+    for (ssize_t i = n; i > 0; --i)
+      if (buf[static_cast<std::size_t>(i - 1)] != '\0') {
+        end = at + static_cast<uint64_t>(i);
+        break;
+      }
+    at += static_cast<uint64_t>(n);
+  }
+  return end;
+}
+
 void JournalWriter::open(const std::string& path, uint64_t good_bytes) {
   path_ = path;
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
   if (fd_ < 0) fail("cannot open");
-  // A torn last line, and whatever a killed server left after it, is cut off, so the
-  // next line starts on a line of its own and only zeros follow it.
-  if (::ftruncate(fd_, static_cast<off_t>(good_bytes)) != 0) fail("cannot prepare");
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) fail("cannot open");
+  const uint64_t size = static_cast<uint64_t>(st.st_size);
+  // After the last whole line: the zeros an earlier run wrote ahead, which stay, and
+  // after a kill the start of lines never acknowledged (a torn tail), which is zeroed
+  // so the next line starts on a line of its own and only zeros follow it.
   written_ = good_bytes;
-  allocated_ = good_bytes;
-  zero_fill(good_bytes, good_bytes + zeros_ahead(good_bytes));
+  allocated_ = std::max(size, good_bytes);
+  zero_fill(good_bytes, std::max(good_bytes, dirty_end(good_bytes, size)));
+  if (allocated_ < good_bytes + zeros_ahead(good_bytes)) zero_fill(allocated_, good_bytes + zeros_ahead(good_bytes));
   if (::fdatasync(fd_) != 0) fail("cannot prepare");
   synced_ = good_bytes;
+  preallocator_ = std::thread([this] { preallocate(); });
 }
 
 void JournalWriter::zero_fill(uint64_t from, uint64_t to) {
@@ -238,13 +264,35 @@ void JournalWriter::zero_fill(uint64_t from, uint64_t to) {
   allocated_ = std::max(allocated_, to);
 }
 
+bool JournalWriter::short_of_zeros() const { return allocated_ < written_ + zeros_ahead(written_) / 2; }
+
+void JournalWriter::preallocate() {
+  std::unique_lock<std::mutex> lock(write_mutex_);
+  while (true) {
+    zeros_cv_.wait(lock, [this] { return stopping_ || short_of_zeros(); });
+    if (stopping_) return;
+    const uint64_t goal = written_ + zeros_ahead(written_);
+    while (!stopping_ && allocated_ < goal) {
+      try {
+        zero_fill(allocated_, std::min(goal, allocated_ + ZERO_PIECE));  // lines wait meanwhile: a copy of 128 KiB
+      } catch (const std::system_error&) {
+        return;  // lines go on past the zeros, appending; a write that fails stops the server
+      }
+      lock.unlock();
+      const bool flushed = ::fdatasync(fd_) == 0;  // the new length, with little data
+      lock.lock();
+      if (!flushed) return;
+    }
+  }
+}
+
 uint64_t JournalWriter::write(const Op& op) {
   const std::string line = op_line(op) + "\n";
   std::lock_guard<std::mutex> lock(write_mutex_);
   const uint64_t at = written_;
-  // Running short of zeros: more, past the lines, so the flushes after the next one
-  // again have no length to record.
-  if (allocated_ < at + line.size() + (1 << 16)) zero_fill(allocated_, at + line.size() + zeros_ahead(at));
+  // Past the zeros (the preallocator fell behind): the line appends, as in a journal
+  // without them, and its flush records the new length.
+  allocated_ = std::max(allocated_, at + line.size());
   std::size_t done = 0;
   while (done < line.size()) {
     const ssize_t n = ::pwrite(fd_, line.data() + done, line.size() - done, static_cast<off_t>(at + done));
@@ -252,7 +300,9 @@ uint64_t JournalWriter::write(const Op& op) {
     if (n <= 0) fail("cannot write");
     done += static_cast<std::size_t>(n);
   }
-  return written_ = at + line.size();
+  written_ = at + line.size();
+  if (short_of_zeros()) zeros_cv_.notify_one();
+  return at + line.size();
 }
 
 uint64_t JournalWriter::synced() const {
@@ -285,6 +335,14 @@ void JournalWriter::sync_through(uint64_t offset) {
 
 void JournalWriter::close() {
   if (fd_ < 0) return;
+  if (preallocator_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(write_mutex_);
+      stopping_ = true;
+    }
+    zeros_cv_.notify_one();
+    preallocator_.join();
+  }
   sync_through(written_);
   // A journal left by a clean stop is plain JSON lines, without the zeros.
   std::lock_guard<std::mutex> lock(write_mutex_);

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "chop/executive.h"
@@ -74,18 +75,19 @@ void replay_journal(Executive& ex, const std::string& path, const JournalContent
 // then waits, without that mutex, until a flush covers it. One waiter at a time flushes
 // everything written so far; those that wrote meanwhile wait for the next flush.
 //
-// The file is kept filled with zero bytes ahead of the last line (preallocated), and
-// lines overwrite the zeros: an fdatasync then has only data to write, not the file's
-// new length, so it does not wait for the file system's journal (and the other
-// programs' writes it carries). A clean close cuts the zeros off again.
+// The file is kept filled with zero bytes ahead of the last line (preallocated, by a
+// thread of its own in small flushed pieces), and lines overwrite the zeros: a flush then
+// has only data to write, not the file's new length, so it does not wait for a commit of
+// the file system's journal (and the other programs' writes it carries). A clean close
+// cuts the zeros off again.
 class JournalWriter {
 public:
   JournalWriter() = default;
   ~JournalWriter();  // close()s, ignoring errors
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
-  // Opens (creating with mode 0600), cuts the file at `good_bytes`, dropping a torn
-  // tail, and preallocates. Throws std::system_error.
+  // Opens (creating with mode 0600), zeroes what follows `good_bytes` (a torn tail),
+  // preallocates and starts the preallocator. Throws std::system_error.
   void open(const std::string& path, uint64_t good_bytes);
   bool is_open() const { return fd_ >= 0; }
   // Writes the line (not yet durable); returns the journal's length after it. Callers
@@ -101,13 +103,19 @@ public:
   void close();
 
 private:
-  void zero_fill(uint64_t from, uint64_t to);   // throws std::system_error
+  void zero_fill(uint64_t from, uint64_t to);   // under write_mutex_; throws std::system_error
+  uint64_t dirty_end(uint64_t from, uint64_t size) const;  // after the last non-zero byte
+  bool short_of_zeros() const;                  // under write_mutex_
+  void preallocate();                           // the preallocator thread
   void fail(const char* what) const;            // throws std::system_error from errno
 
   int fd_ = -1;
   std::string path_;
   std::atomic<uint64_t> written_{0};
-  uint64_t allocated_ = 0;   // the file's length: zeros from written_ up to here
+  uint64_t allocated_ = 0;   // the file's length: zeros from written_ up to here; under write_mutex_
+  bool stopping_ = false;    // under write_mutex_
+  std::condition_variable zeros_cv_;
+  std::thread preallocator_;
   uint64_t synced_ = 0;      // under sync_mutex_
   bool flushing_ = false;    // a waiter is in fdatasync; under sync_mutex_
   std::mutex write_mutex_;
