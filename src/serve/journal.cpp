@@ -279,9 +279,16 @@ void JournalWriter::preallocate() {
         return;  // lines go on past the zeros, appending; a write that fails stops the server
       }
       lock.unlock();
-      const bool flushed = ::fdatasync(fd_) == 0;  // the new length, with little data
+      // The new length is flushed as the calls' next flush, covering their lines too:
+      // one fdatasync at a time, never one beside theirs carrying a length change.
+      bool flushed = false;
+      {
+        std::unique_lock<std::mutex> sync_lock(sync_mutex_);
+        synced_cv_.wait(sync_lock, [this] { return !flushing_; });
+        flushed = flush(sync_lock);
+      }
       lock.lock();
-      if (!flushed) return;
+      if (!flushed) return;  // the calls' own flushes report it
     }
   }
 }
@@ -317,20 +324,22 @@ void JournalWriter::sync_through(uint64_t offset) {
       synced_cv_.wait(lock);
       continue;
     }
-    flushing_ = true;
-    const uint64_t target = written_;  // every line up to here is written whole
-    lock.unlock();
-    const int rc = ::fdatasync(fd_);
-    const int error = errno;
-    lock.lock();
-    flushing_ = false;
-    if (rc == 0) synced_ = std::max(synced_, target);
-    synced_cv_.notify_all();
-    if (rc != 0) {
-      errno = error;
-      fail("cannot flush");
-    }
+    if (!flush(lock)) fail("cannot flush");
   }
+}
+
+bool JournalWriter::flush(std::unique_lock<std::mutex>& sync_lock) {
+  flushing_ = true;
+  const uint64_t target = written_;  // every line up to here is written whole
+  sync_lock.unlock();
+  const int rc = ::fdatasync(fd_);
+  const int error = errno;
+  sync_lock.lock();
+  flushing_ = false;
+  if (rc == 0) synced_ = std::max(synced_, target);
+  synced_cv_.notify_all();
+  errno = error;
+  return rc == 0;
 }
 
 void JournalWriter::close() {

@@ -107,6 +107,9 @@ private:
   uint64_t dirty_end(uint64_t from, uint64_t size) const;  // after the last non-zero byte
   bool short_of_zeros() const;                  // under write_mutex_
   void preallocate();                           // the preallocator thread
+  // One fdatasync of everything written, as the one flush under way; false on error
+  // (errno set). Called with sync_mutex_ held and flushing_ false.
+  bool flush(std::unique_lock<std::mutex>& sync_lock);
   void fail(const char* what) const;            // throws std::system_error from errno
 
   int fd_ = -1;
