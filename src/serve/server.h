@@ -15,7 +15,8 @@ struct ServerOptions {
   std::string token_file;         // read, or written with a new token when missing
   double lease_min = 30;
   double lease_factor = 3;
-  int threads = 160;              // each open connection (a live /events stream too) holds one
+  int threads = 160;              // at least 20; each open connection (a live /events stream
+                                  // too) holds one; a quarter (at least 16) is kept for calls
 };
 
 // Starts `ex` (loaded, not started) with `exec_options` and serves it until SIGINT or
