@@ -1,8 +1,10 @@
 #include "serve/journal.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -128,7 +130,8 @@ JournalContents read_journal(const std::string& path) {
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::string text = ss.str();
+  text.resize(std::min(text.size(), text.find('\0')));  // the zeros ahead of the last line
   std::size_t pos = 0;
   uint32_t line_no = 0;
   while (pos < text.size()) {
@@ -190,39 +193,176 @@ void replay_journal(Executive& ex, const std::string& path, const JournalContent
   }
 }
 
+namespace {
+
+// Zeros kept ahead of the last line: a quarter of the journal, from 1 to 64 MiB, so a
+// new file costs little and a long run extends it rarely.
+uint64_t zeros_ahead(uint64_t written) { return std::clamp<uint64_t>(written / 4, 1 << 20, 64 << 20); }
+// The preallocator extends in pieces this large, each flushed on its own, so that no
+// call's flush has to carry megabytes of zeros.
+constexpr uint64_t ZERO_PIECE = 128 << 10;
+
+}  // namespace
+
 JournalWriter::~JournalWriter() {
-  if (fd_ >= 0) ::close(fd_);
+  try {
+    close();
+  } catch (const std::system_error&) {
+    // Nothing to tell anyone any more: every acknowledged line was flushed when it was acknowledged.
+  }
+}
+
+void JournalWriter::fail(const char* what) const {
+  throw std::system_error(errno, std::generic_category(), std::string(what) + " the journal '" + path_ + "'");
+}
+
+uint64_t JournalWriter::dirty_end(uint64_t from, uint64_t size) const {
+  std::vector<char> buf(1 << 16);
+  uint64_t end = from;
+  for (uint64_t at = from; at < size;) {
+    const ssize_t n = ::pread(fd_, buf.data(), static_cast<std::size_t>(std::min<uint64_t>(buf.size(), size - at)), static_cast<off_t>(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("cannot read");
+    for (ssize_t i = n; i > 0; --i)
+      if (buf[static_cast<std::size_t>(i - 1)] != '\0') {
+        end = at + static_cast<uint64_t>(i);
+        break;
+      }
+    at += static_cast<uint64_t>(n);
+  }
+  return end;
 }
 
 void JournalWriter::open(const std::string& path, uint64_t good_bytes) {
   path_ = path;
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
-  if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "cannot open the journal '" + path + "'");
-  // A torn last line is cut off, so the next line starts on a line of its own.
-  if (::ftruncate(fd_, static_cast<off_t>(good_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0 || ::fdatasync(fd_) != 0)
-    throw std::system_error(errno, std::generic_category(), "cannot prepare the journal '" + path + "'");
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (fd_ < 0) fail("cannot open");
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) fail("cannot open");
+  const uint64_t size = static_cast<uint64_t>(st.st_size);
+  // After the last whole line: the zeros an earlier run wrote ahead, which stay, and
+  // after a kill the start of lines never acknowledged (a torn tail), which is zeroed
+  // so the next line starts on a line of its own and only zeros follow it.
   written_ = good_bytes;
+  allocated_ = std::max(size, good_bytes);
+  zero_fill(good_bytes, std::max(good_bytes, dirty_end(good_bytes, size)));
+  if (allocated_ < good_bytes + zeros_ahead(good_bytes)) zero_fill(allocated_, good_bytes + zeros_ahead(good_bytes));
+  if (::fdatasync(fd_) != 0) fail("cannot prepare");
   synced_ = good_bytes;
+  preallocator_ = std::thread([this] { preallocate(); });
+}
+
+void JournalWriter::zero_fill(uint64_t from, uint64_t to) {
+  static const std::vector<char> zeros(1 << 16, '\0');
+  for (uint64_t at = from; at < to;) {
+    const std::size_t n = static_cast<std::size_t>(std::min<uint64_t>(zeros.size(), to - at));
+    const ssize_t put = ::pwrite(fd_, zeros.data(), n, static_cast<off_t>(at));
+    if (put < 0 && errno == EINTR) continue;
+    if (put <= 0) fail("cannot preallocate");
+    at += static_cast<uint64_t>(put);
+  }
+  allocated_ = std::max(allocated_, to);
+}
+
+bool JournalWriter::short_of_zeros() const { return allocated_ < written_ + zeros_ahead(written_) / 2; }
+
+void JournalWriter::preallocate() {
+  std::unique_lock<std::mutex> lock(write_mutex_);
+  while (true) {
+    zeros_cv_.wait(lock, [this] { return stopping_ || short_of_zeros(); });
+    if (stopping_) return;
+    const uint64_t goal = written_ + zeros_ahead(written_);
+    while (!stopping_ && allocated_ < goal) {
+      try {
+        zero_fill(allocated_, std::min(goal, allocated_ + ZERO_PIECE));  // lines wait meanwhile: a copy of 128 KiB
+      } catch (const std::system_error&) {
+        return;  // lines go on past the zeros, appending; a write that fails stops the server
+      }
+      lock.unlock();
+      // The new length is flushed as the calls' next flush, covering their lines too:
+      // one fdatasync at a time, never one beside theirs carrying a length change.
+      bool flushed = false;
+      {
+        std::unique_lock<std::mutex> sync_lock(sync_mutex_);
+        synced_cv_.wait(sync_lock, [this] { return !flushing_; });
+        flushed = flush(sync_lock);
+      }
+      lock.lock();
+      if (!flushed) return;  // the calls' own flushes report it
+    }
+  }
 }
 
 uint64_t JournalWriter::write(const Op& op) {
-  std::string line = op_line(op) + "\n";
+  const std::string line = op_line(op) + "\n";
+  std::lock_guard<std::mutex> lock(write_mutex_);
+  const uint64_t at = written_;
+  // Past the zeros (the preallocator fell behind): the line appends, as in a journal
+  // without them, and its flush records the new length.
+  allocated_ = std::max(allocated_, at + line.size());
   std::size_t done = 0;
   while (done < line.size()) {
-    ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    const ssize_t n = ::pwrite(fd_, line.data() + done, line.size() - done, static_cast<off_t>(at + done));
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::system_error(errno, std::generic_category(), "cannot write the journal '" + path_ + "'");
+    if (n <= 0) fail("cannot write");
     done += static_cast<std::size_t>(n);
   }
-  return written_ += line.size();
+  written_ = at + line.size();
+  if (short_of_zeros()) zeros_cv_.notify_one();
+  return at + line.size();
+}
+
+uint64_t JournalWriter::synced() const {
+  std::lock_guard<std::mutex> lock(sync_mutex_);
+  return synced_;
 }
 
 void JournalWriter::sync_through(uint64_t offset) {
-  std::lock_guard<std::mutex> lock(sync_mutex_);
-  if (fd_ < 0 || synced_ >= offset) return;  // a flush that started after our write covered it
-  const uint64_t target = written_;
-  if (::fdatasync(fd_) != 0) throw std::system_error(errno, std::generic_category(), "cannot flush the journal '" + path_ + "'");
-  synced_ = target;
+  std::unique_lock<std::mutex> lock(sync_mutex_);
+  while (fd_ >= 0 && synced_ < offset) {
+    if (flushing_) {  // the flush under way may not cover us; the next one will
+      synced_cv_.wait(lock);
+      continue;
+    }
+    if (!flush(lock)) fail("cannot flush");
+  }
+}
+
+bool JournalWriter::flush(std::unique_lock<std::mutex>& sync_lock) {
+  flushing_ = true;
+  const uint64_t target = written_;  // every line up to here is written whole
+  sync_lock.unlock();
+  const int rc = ::fdatasync(fd_);
+  const int error = errno;
+  sync_lock.lock();
+  flushing_ = false;
+  if (rc == 0) synced_ = std::max(synced_, target);
+  synced_cv_.notify_all();
+  errno = error;
+  return rc == 0;
+}
+
+void JournalWriter::close() {
+  if (fd_ < 0) return;
+  if (preallocator_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(write_mutex_);
+      stopping_ = true;
+    }
+    zeros_cv_.notify_one();
+    preallocator_.join();
+  }
+  sync_through(written_);
+  // A journal left by a clean stop is plain JSON lines, without the zeros.
+  std::lock_guard<std::mutex> lock(write_mutex_);
+  const bool cut = ::ftruncate(fd_, static_cast<off_t>(written_.load())) == 0 && ::fdatasync(fd_) == 0;
+  const int error = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (!cut) {
+    errno = error;
+    fail("cannot close");
+  }
 }
 
 }  // namespace chop::serve

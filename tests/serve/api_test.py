@@ -1,6 +1,7 @@
 """`chop serve`: the API's happy paths, every refusal (4xx, nothing changed), the bearer
 token on every route, leases, and the journal replayed at restart and by `chop run`.
 Every reply is checked against docs/serve-api.yaml."""
+import http.client
 import json
 import os
 import stat
@@ -8,7 +9,7 @@ import subprocess
 import time
 import unittest
 
-from serve_support import Contract, Server, TOOL, home_args, tempdir
+from serve_support import Contract, Server, TOOL, home_args, journal_lines, tempdir
 
 CONTRACT = Contract()
 
@@ -74,8 +75,7 @@ class HappyPaths(ServeCase):
         kinds = self.call("GET", "/task-kinds", expect=200)[2]["kinds"]
         self.assertIn({"name": "emergency_fall", "arity": 1, "category": "emergency", "rank": 1, "table_time": 5.0}, kinds)
         self.call("GET", "/health", expect=200)
-        with open(self.journal) as f:
-            ops = [json.loads(line)["op"] for line in f]
+        ops = [line["op"] for line in journal_lines(self.journal)]
         self.assertEqual(ops, ["next", "failed", "world", "submit", "cancel"])
 
     def test_idempotency_key_applies_once(self):
@@ -100,6 +100,50 @@ class HappyPaths(ServeCase):
                 events.append(json.loads(line[6:]))
         conn.close()
         self.assertEqual([(e["kind"], e["request"]) for e in events], [("arrive", 0), ("arrive", 1)])
+
+
+class Streams(unittest.TestCase):
+    """Live /events streams each hold a worker thread; they must never take the last ones
+    the robot's calls need."""
+
+    def open_stream(self, s):
+        conn = http.client.HTTPConnection("127.0.0.1", s.port, timeout=5)
+        conn.request("GET", "/events", headers={"Authorization": "Bearer " + s.token})
+        return conn, conn.getresponse()
+
+    def test_streams_leave_threads_for_calls(self):
+        d = tempdir()
+        s = Server(d, extra=["--threads", "20"])  # 20 threads: 16 kept for calls, 4 for streams
+        streams = []
+        try:
+            for _ in range(4):
+                conn, r = self.open_stream(s)
+                self.assertEqual(r.status, 200)
+                streams.append(conn)
+            conn, r = self.open_stream(s)
+            body = json.loads(r.read())
+            conn.close()
+            CONTRACT.check("GET", "/events", r.status, body, r.getheader("Content-Type"))
+            self.assertEqual((r.status, r.getheader("Retry-After")), (503, "5"))
+            self.assertIn("raise --threads", body["error"]["message"])
+            for i in range(12):  # the calls go on while every stream place is taken
+                self.assertEqual(s.call("POST", "/requests", {"task": "(open_tv tv)"})[0], 201)
+            streams.pop().close()
+            deadline = time.time() + 5
+            while True:  # the closed stream's place comes back once its next write fails
+                s.call("POST", "/requests", {"task": "(open_tv tv)"})
+                conn, r = self.open_stream(s)
+                if r.status == 200 or time.time() > deadline:
+                    break
+                r.read()
+                conn.close()
+                time.sleep(0.05)
+            self.assertEqual(r.status, 200, "a stream's place is given back when it ends")
+            streams.append(conn)
+        finally:
+            for c in streams:
+                c.close()
+            s.stop()
 
 
 class Refusals(ServeCase):
@@ -231,8 +275,7 @@ class Leases(unittest.TestCase):
             self.assertEqual(s.call("GET", "/requests/0")[2]["failures"], 1)
             b = s.call("POST", "/actions/next")[2]
             self.assertGreater(b["id"], a["id"])
-            with open(journal) as f:
-                lines = [json.loads(line) for line in f]
+            lines = journal_lines(journal)
             self.assertEqual(lines[1]["op"], "failed")
             self.assertTrue(lines[1]["why"].startswith("lease expired"))
         finally:
@@ -267,6 +310,10 @@ class Journal(unittest.TestCase):
         self.morning(s)
         before = [s.call("GET", p)[2] for p in ("/requests", "/plan")]
         s.kill()
+        with open(journal, "rb") as f:
+            self.assertIn(b"\0", f.read(), "a killed server leaves the zeros written ahead of its last line")
+        r = run_tool("run", *home_args(), "--journal", journal)
+        self.assertEqual(r.returncode, 0, "chop run reads a killed server's journal: " + r.stderr)
         s = Server(d, journal=journal)
         # The same morning on a server that never stopped.
         d2 = tempdir()
@@ -308,8 +355,11 @@ class Journal(unittest.TestCase):
         s = Server(d, journal=journal)
         s.call("POST", "/requests", {"task": "(open_tv tv)"})
         s.kill()
-        with open(journal, "a") as f:
-            f.write('{"t": 9, "op": "subm')
+        with open(journal, "r+b") as f:  # a line cut short where the next one was going, before the zeros
+            end = f.read().find(b"\0")
+            self.assertGreater(end, 0, "a running server keeps zeros written ahead of its last line")
+            f.seek(end)
+            f.write(b'{"t": 9, "op": "subm')
         s = Server(d, journal=journal)
         try:
             self.assertIn("written only in part", s.err_text())
