@@ -43,7 +43,10 @@ bool is_plain_name(const NodeRef& n) { return n.is_symbol() && !is_keyword(n) &&
 const std::set<std::string>& supported_requirements() {
   static const std::set<std::string> names{":strips", ":typing", ":hierarchy", ":htn", ":negative-preconditions", ":method-preconditions",
                                            ":equality", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
-                                           ":quantified-preconditions", ":conditional-effects", ":adl", ":htn-method-prec", ":htn-ordering"};
+                                           ":quantified-preconditions", ":conditional-effects", ":adl", ":htn-method-prec", ":htn-ordering",
+                                           // Singular spellings the competition's own files use (Robot, Childsnack, ...).
+                                           ":method-precondition", ":existential-precondition", ":universal-precondition",
+                                           ":negative-precondition", ":disjunctive-precondition", ":quantified-precondition"};
   return names;
 }
 
@@ -436,6 +439,9 @@ private:
     };
     auto constraint = [&](const NodeRef& c) {
       auto items = list_of(c, "an ordering constraint '(< id1 id2)'");
+      // `(t1 < t2)`, the infix form several competition problems use, read as `(< t1 t2)`.
+      if (items.size() == 3 && !(items[0].is_symbol("<") || items[0].is_symbol(">")) && (items[1].is_symbol("<") || items[1].is_symbol(">")))
+        std::swap(items[0], items[1]);
       if (items.empty() || !(items[0].is_symbol("<") || items[0].is_symbol(">"))) expected(c.size() ? items[0] : c, "an ordering constraint '(< id1 id2)'");
       if (items.size() != 3) fail(items[0], "expected 2 subtask ids after '" + std::string(items[0].text()) + "', found " + std::to_string(items.size() - 1));
       uint32_t a = index_of(items[1]), b = index_of(items[2]);
@@ -689,7 +695,7 @@ private:
       SymbolId p = name(parts[0], "a predicate name");
       auto typed = typed_args(items[i], parts);
       info_.predicate_arity[p] = static_cast<uint32_t>(typed);
-      predicate_nodes_.emplace(p, parts[0]);
+      declaration_nodes_.emplace(p, parts[0]);
     }
   }
   // Counts `?a ?b - t` after a declaration's name, checking the types.
@@ -714,6 +720,23 @@ private:
       if (info_.task_arity.count(t)) fail(parts[0], "task '" + text_of(t) + "' is declared twice");
       info_.task_arity[t] = static_cast<uint32_t>(typed_args(items[i], parts));
     }
+  }
+
+  // `(:task name :parameters (?a - t ...))`, the form the competition's domains use;
+  // `(:tasks (name ?a - t) ...)` above is the other.
+  void task(const NodeRef& n, const std::vector<NodeRef>& parts) {
+    if (parts.size() < 2) missing(n, "a task name");
+    SymbolId t = name(parts[1], "a task name");
+    if (info_.task_arity.count(t)) fail(parts[1], "task '" + text_of(t) + "' is declared twice");
+    std::size_t arity = 0;
+    for (const auto& [key, value] : fields(n, parts, 2)) {
+      if (!key.is_symbol(":parameters")) fail(key, "expected ':parameters', found keyword '" + std::string(key.text()) + "'");
+      std::vector<NodeRef> decl{parts[1]};  // typed_args reads from the second member
+      for (const auto& p : list_of(value, "a parameter list '(?x - type ...)'")) decl.push_back(p);
+      arity = typed_args(value, decl);
+    }
+    info_.task_arity[t] = static_cast<uint32_t>(arity);
+    declaration_nodes_.emplace(t, parts[1]);
   }
 
   void action(const NodeRef& n, const std::vector<NodeRef>& items) {
@@ -811,6 +834,48 @@ private:
     d.methods.push_back(std::move(m));
   }
 
+  // An initial task network with parameters: its variables are bound as a method's
+  // are, so it becomes the one method `__top_method` of an artificial task `__top`
+  // (the competition's own convention, which its verifier and `chop validate` accept),
+  // and the problem's network is that one task.
+  TaskTree top_network(const NodeRef& params_node, const NetworkFields& net, const NodeRef& htn) {
+    auto& d = model_.domain;
+    const SymbolId top = terms_.symbols().intern("__top");
+    if (info_.task_arity.count(top) || info_.action_symbol.count(top))
+      fail(params_node, "':htn' with ':parameters' needs the task name '__top', which the domain or an earlier problem uses");
+    Method m;
+    m.pos = htn.pos();
+    m.name = top;
+    m.head = terms_.list({terms_.symbol(top)});
+    m.arity = 0;
+    vars_ = &m.vars;
+    scope_.clear();
+    auto params = parameters(params_node);
+    MethodBranch b;
+    b.label = terms_.symbols().intern("__top_method");
+    b.pos = htn.pos();
+    b.tasks = network(net, htn);
+    std::vector<uint32_t> subtask_vars;
+    for (const auto& t : b.tasks.children) term_vars(t.task, subtask_vars);
+    std::vector<Expr> conjuncts;
+    if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
+    b.pre = typed_precondition(params, {}, std::move(conjuncts), subtask_vars, params_node.pos());
+    m.branches.push_back(std::move(b));
+    info_.task_arity[top] = 0;
+    d.methods_by_name[top].push_back(static_cast<uint32_t>(d.methods.size()));
+    d.methods.push_back(std::move(m));
+    TaskTree root;
+    root.pos = htn.pos();
+    TaskTree task;
+    task.is_atom = true;
+    task.name = top;
+    task.task = d.methods.back().head;
+    task.pos = htn.pos();
+    root.children.push_back(std::move(task));
+    root.ids.push_back(kNoLabel);
+    return root;
+  }
+
   // The type predicates: a type's own name, unless a predicate has it.
   void name_type_predicates() {
     std::vector<SymbolId> all = info_.types;
@@ -866,7 +931,7 @@ private:
   std::string ground_where_ = "here";
   bool declaring_types_ = false;
   std::unordered_map<SymbolId, uint32_t> action_arity_;
-  std::unordered_map<SymbolId, NodeRef> predicate_nodes_;
+  std::unordered_map<SymbolId, NodeRef> declaration_nodes_;
   std::unordered_set<SymbolId> method_names_;
   std::vector<NodeRef> id_nodes_;
 };
@@ -897,6 +962,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
     const NodeRef& key = parts[0];
     if (key.is_symbol(":predicates")) predicates(parts);
     else if (key.is_symbol(":tasks")) tasks(parts);
+    else if (key.is_symbol(":task")) task(items[i], parts);
     else if (key.is_symbol(":action")) {
       if (parts.size() < 2) missing(items[i], "an action name");
       SymbolId a = name(parts[1], "an action name");
@@ -911,11 +977,11 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
       action_arity_[a] = arity;
     } else if (!key.is_symbol(":requirements") && !key.is_symbol(":types") && !key.is_symbol(":constants") && !key.is_symbol(":method")) {
       if (key.is_symbol(":functions")) fail(key, "':functions' (numeric fluents) is not supported");
-      fail(key, "expected ':requirements', ':types', ':constants', ':predicates', ':tasks', ':method' or ':action', found keyword '" + std::string(key.text()) + "'");
+      fail(key, "expected ':requirements', ':types', ':constants', ':predicates', ':task', ':tasks', ':method' or ':action', found keyword '" + std::string(key.text()) + "'");
     }
   }
   for (auto& [t, n] : info_.task_arity)
-    if (info_.action_symbol.count(t)) fail(predicate_nodes_.count(t) ? predicate_nodes_.at(t) : form, "'" + text_of(t) + "' is both a task and an action");
+    if (info_.action_symbol.count(t)) fail(declaration_nodes_.count(t) ? declaration_nodes_.at(t) : form, "'" + text_of(t) + "' is both a task and an action");
   name_type_predicates();
   // :constants: the section's members after the keyword.
   for (std::size_t i = 2; i < items.size(); ++i) {
@@ -1028,15 +1094,18 @@ void HddlBuilder::problem(const sexpr::Tree& tree) {
     vars_ = &none;
     scope_.clear();
     const auto keyed = fields(*htn, parts, 1);
+    const NodeRef* params = nullptr;
     for (const auto& [key, value] : keyed) {
       if (key.is_symbol(":parameters")) {
-        if (!(value.is_list() && value.size() == 0)) fail(value, "':htn' with ':parameters' is not supported; name the objects in the subtasks");
+        if (!value.is_list()) expected(value, "a parameter list '(?x - type ...)'");
+        if (value.size() > 0) params = &value;
       } else if (!network_field(key, value, net)) {
         fail(key, "expected ':parameters', ':subtasks', ':ordered-subtasks', ':ordering' or ':constraints', found keyword '" + std::string(key.text()) + "'");
       }
     }
-    if (net.constraints) fail(*net.constraints, "':constraints' in ':htn' is not supported");
-    part.tasks = network(net, *htn);
+    if (net.constraints && !(net.constraints->is_list() && net.constraints->size() == 0) && !params)
+      fail(*net.constraints, "':constraints' in ':htn' without ':parameters': there is nothing to constrain");
+    part.tasks = params ? top_network(*params, net, *htn) : network(net, *htn);
     vars_ = nullptr;
   }
   p.parts.push_back(std::move(part));

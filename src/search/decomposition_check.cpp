@@ -79,7 +79,8 @@ private:
     by_id_[l.id] = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back(Node{&l, {}, kNoPos, kNoPos, false});
   }
-  // The root ids; an artificial `__top` task stands for its subtasks.
+  // The root ids; an artificial `__top` task stands for its subtasks, unless `__top` is
+  // the problem's own network (an `:htn` with parameters reads as one, with its method).
   std::vector<uint32_t> root_nodes() {
     std::vector<uint32_t> roots;
     for (uint32_t id : plan_.roots) {
@@ -87,13 +88,18 @@ private:
       if (it == by_id_.end()) bad(plan_.root_pos, "root task id " + std::to_string(id) + " is not defined by any line");
       roots.push_back(it->second);
     }
-    if (roots.size() == 1 && !nodes_[roots[0]].line->primitive && name_of(nodes_[roots[0]].line->task) == "__top") {
+    if (roots.size() == 1 && !nodes_[roots[0]].line->primitive && name_of(nodes_[roots[0]].line->task) == "__top" && !top_is_declared()) {
       Node& top = nodes_[roots[0]];
       if (top.line->method != "__top_method") bad(top.line->pos, "the artificial task '__top' must be decomposed by '__top_method'");
       top.reached = true;
       return top.kids;
     }
     return roots;
+  }
+  bool top_is_declared() const {
+    for (const auto& [name, ids] : model_.domain.methods_by_name)
+      if (model_.name(name) == "__top") return true;
+    return false;
   }
   // Every line is reached from the roots exactly once.
   void reach(const std::vector<uint32_t>& roots) {

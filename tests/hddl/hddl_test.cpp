@@ -80,14 +80,17 @@ const RejectCase kRejects[] = {
     {"d_unclosed.hddl", false, "d_unclosed.hddl:1:1: expected ')' to close this list, found end of file"},
     {"d_undeclared_variable.hddl", false, "d_undeclared_variable.hddl:10:33: variable '?r' is not declared here (not a parameter, nor bound by 'forall' or 'exists')"},
     {"d_unknown_predicate.hddl", false, "d_unknown_predicate.hddl:9:20: unknown predicate 'near' (not in ':predicates')"},
-    {"d_unknown_section.hddl", false, "d_unknown_section.hddl:5:4: expected ':requirements', ':types', ':constants', ':predicates', ':tasks', ':method' or ':action', found keyword ':axioms'"},
+    {"d_unknown_section.hddl", false, "d_unknown_section.hddl:5:4: expected ':requirements', ':types', ':constants', ':predicates', ':task', ':tasks', ':method' or ':action', found keyword ':axioms'"},
     {"d_unknown_subtask.hddl", false, "d_unknown_subtask.hddl:10:24: unknown task 'fly' (not in ':tasks', nor an action)"},
     {"d_unknown_type.hddl", false, "d_unknown_type.hddl:7:47: unknown type 'city'"},
     {"d_unsupported_requirement.hddl", false, "d_unsupported_requirement.hddl:2:26: unsupported requirement ':durative-actions' (chop reads HDDL's hierarchy, typing, equality, negative, disjunctive and quantified preconditions and conditional effects)"},
     {"d_value_missing.hddl", false, "d_value_missing.hddl:10:22: expected a value after ':ordered-subtasks', found ')'"},
     {"d_when_in_precondition.hddl", false, "d_when_in_precondition.hddl:13:20: expected a logical expression, found 'when' (conditional effects belong in ':effect')"},
     {"p_goal_two.hddl", true, "p_goal_two.hddl:6:4: expected 1 logical expression after ':goal', found 2"},
-    {"p_htn_parameters.hddl", true, "p_htn_parameters.hddl:4:21: ':htn' with ':parameters' is not supported; name the objects in the subtasks"},
+    {"p_htn_parameters.hddl", true, "p_htn_parameters.hddl:4:21: expected a parameter list '(?x - type ...)', found symbol '?t'"},
+    {"p_htn_constraints_without_parameters.hddl", true, "p_htn_constraints_without_parameters.hddl:4:63: ':constraints' in ':htn' without ':parameters': there is nothing to constrain"},
+    {"d_task_unknown_keyword.hddl", false, "d_task_unknown_keyword.hddl:5:13: expected ':parameters', found keyword ':params'"},
+    {"d_ordering_infix_three.hddl", false, "d_ordering_infix_three.hddl:10:21: expected an ordering constraint '(< id1 id2)', found symbol 't1'"},
     {"p_init_numeric.hddl", true, "p_init_numeric.hddl:5:28: numeric fluents ('=' in ':init') are not supported"},
     {"p_init_unknown_predicate.hddl", true, "p_init_unknown_predicate.hddl:5:11: unknown predicate 'near' (not in ':predicates')"},
     {"p_missing_domain.hddl", true, "p_missing_domain.hddl:4:27: expected '(:domain name)', found ')'"},
@@ -281,6 +284,89 @@ TEST(HddlTypes, TypedParametersPickObjectsOfTheirTypeAndSubtypes) {
   (:action go :parameters (?v - vehicle ?p - place) :effect (at ?v ?p))))";
   auto l = load_text(domain, "(define (problem p) (:domain t) (:objects t1 - truck v1 v2 - van home - place x) (:htn :subtasks (move-all home)) (:init))");
   EXPECT_EQ(all_plans(*l), (std::set<std::string>{"(!go t1 home)\n", "(!go v1 home)\n"}));
+}
+
+// ---- shapes the competition's files use (written here; theirs cannot be copied) -------------
+// `(:task name :parameters ...)` declarations, singular requirement spellings, a
+// constant, an object declared under two types, a method without subtasks, a
+// left-recursive method, `:ordering` written infix and an empty `:constraints`.
+const char* kCourier = R"((define (domain courier)
+  (:requirements :typing :hierarchy :method-precondition :existential-precondition :negative-precondition)
+  (:types site parcel - thing van)
+  (:constants depot - site)
+  (:predicates (at ?p - parcel ?s - site) (van-at ?v - van ?s - site) (in ?p - parcel ?v - van) (link ?a ?b - site))
+  (:task bring :parameters (?p - parcel ?s - site))
+  (:task reach :parameters (?v - van ?s - site))
+  (:method m-bring
+    :parameters (?p - parcel ?s ?from - site ?v - van)
+    :task (bring ?p ?s)
+    :precondition (at ?p ?from)
+    :ordered-subtasks (and (t1 (reach ?v ?from)) (t2 (load ?p ?v ?from)) (t3 (reach ?v ?s)) (t4 (unload ?p ?v ?s))))
+  (:method m-here
+    :parameters (?v - van ?s - site)
+    :task (reach ?v ?s)
+    :precondition (van-at ?v ?s))
+  (:method m-via
+    :parameters (?v - van ?s ?mid - site)
+    :task (reach ?v ?s)
+    :precondition (not (van-at ?v ?s))
+    :ordered-subtasks (and (reach ?v ?mid) (drive ?v ?mid ?s)))
+  (:action drive
+    :parameters (?v - van ?a ?b - site)
+    :precondition (and (van-at ?v ?a) (link ?a ?b))
+    :effect (and (not (van-at ?v ?a)) (van-at ?v ?b)))
+  (:action load
+    :parameters (?p - parcel ?v - van ?s - site)
+    :precondition (and (at ?p ?s) (van-at ?v ?s))
+    :effect (and (not (at ?p ?s)) (in ?p ?v)))
+  (:action unload
+    :parameters (?p - parcel ?v - van ?s - site)
+    :precondition (and (in ?p ?v) (van-at ?v ?s))
+    :effect (and (not (in ?p ?v)) (at ?p ?s))))
+)";
+
+search::SearchResult plan_with_hddl_defaults(Loaded& l) {
+  search::Planner planner(l.model, l.functions);
+  search::SearchLimits limits;
+  limits.max_plans = 1;
+  return planner.plan(l.model.problems.front(), search::resolve_search_defaults(limits, l.model));
+}
+
+TEST(HddlCompetitionShapes, TaskDeclarationsInfixOrderingAndMethodsWithoutSubtasksPlan) {
+  auto l = load_text(kCourier, R"((define (problem p) (:domain courier)
+  (:objects b c - site p1 p2 - parcel v1 - van v1 - thing)
+  (:htn :parameters () :subtasks (and (t1 (bring p1 c)) (t2 (bring p2 depot))) :ordering (and (t2 < t1)) :constraints ())
+  (:init (van-at v1 depot) (at p1 b) (at p2 c) (link depot b) (link b c) (link c depot))))");
+  auto r = plan_with_hddl_defaults(*l);
+  ASSERT_EQ(r.plans.size(), 1u);
+  // p2 first (t2 < t1): to c by b, back to the depot; then p1 from b to c.
+  EXPECT_EQ(actions(l->model, r.plans[0]),
+            "(!drive v1 depot b)\n(!drive v1 b c)\n(!load p2 v1 c)\n(!drive v1 c depot)\n(!unload p2 v1 depot)\n"
+            "(!drive v1 depot b)\n(!load p1 v1 b)\n(!drive v1 b c)\n(!unload p1 v1 c)\n");
+  expect_ipc_valid(*l, r.plans[0]);
+}
+
+TEST(HddlCompetitionShapes, HtnParametersAreBoundLikeAMethodsAndConstrained) {
+  // The initial network's ?s is any site but the depot and b: c. It plans as the
+  // competition's artificial `__top` task, which the IPC plan shows and validate accepts.
+  auto l = load_text(kCourier, R"((define (problem p) (:domain courier)
+  (:objects b c - site p1 - parcel v1 - van)
+  (:htn :parameters (?s - site) :ordered-subtasks (and (t1 (bring p1 ?s))) :constraints (and (not (= ?s depot)) (not (= ?s b))))
+  (:init (van-at v1 b) (at p1 b) (link b c))))");
+  auto r = plan_with_hddl_defaults(*l);
+  ASSERT_EQ(r.plans.size(), 1u);
+  EXPECT_EQ(actions(l->model, r.plans[0]), "(!load p1 v1 b)\n(!drive v1 b c)\n(!unload p1 v1 c)\n");
+  const std::string ipc = io::ipc_text(l->model, r.plans[0]);
+  EXPECT_NE(ipc.find(" __top -> __top_method "), std::string::npos) << ipc;
+  expect_ipc_valid(*l, r.plans[0]);
+}
+
+TEST(HddlCompetitionShapes, HtnParametersWithNoBindingLeaveNoPlan) {
+  auto l = load_text(kCourier, R"((define (problem p) (:domain courier)
+  (:objects b - site p1 - parcel v1 - van)
+  (:htn :parameters (?s - site) :ordered-subtasks (bring p1 ?s) :constraints (and (not (= ?s depot)) (not (= ?s b))))
+  (:init (van-at v1 b) (at p1 b))))");
+  EXPECT_TRUE(plan_with_hddl_defaults(*l).plans.empty());
 }
 
 // ---- the competition's plan format --------------------------------------------------------
