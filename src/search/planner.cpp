@@ -812,7 +812,9 @@ bool Search::search_loop(uint32_t part) {
   // nothing while nothing is thrown.
   try {
   while (!stack_.empty()) {
-    if ((++ticks & 1023) == 0 && out_of_time()) {
+    // The clock is read every 256 steps (a step is well under a microsecond to a few
+    // microseconds): often enough that the limit holds to a few milliseconds.
+    if ((++ticks & 255) == 0 && out_of_time()) {
       result_.status = SearchStatus::TIME_LIMIT;
       return false;
     }
