@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "lang/printer.h"
 
@@ -177,6 +179,63 @@ struct NodeKeyHash {
   std::size_t operator()(const NodeKey& k) const { return static_cast<std::size_t>(k.a); }
 };
 
+// The keys of loop detection: open addressing in one array (linear probing, at most
+// half full), so that a search that has seen millions of nodes frees them in one go
+// when it ends (a node-per-key set took seconds to free after a long search, which
+// overran --time-limit) and a lookup touches one cache line. The all-zero key marks an
+// empty slot; a real key that happens to be zero is kept aside in `has_zero_`.
+class KeySet {
+public:
+  // Adds `k`; false if it was there already.
+  bool insert(const NodeKey& k) {
+    if (is_zero(k)) return !std::exchange(has_zero_, true);
+    if ((size_ + 1) * 2 > slots_.size()) grow();
+    std::size_t i = slot_of(k);
+    for (; !is_zero(slots_[i]); i = (i + 1) & mask_)
+      if (slots_[i] == k) return false;
+    slots_[i] = k;
+    ++size_;
+    return true;
+  }
+  // Removes `k` if present, shifting back the keys of its probe run so that no lookup
+  // stops early at the hole.
+  void erase(const NodeKey& k) {
+    if (is_zero(k)) {
+      has_zero_ = false;
+      return;
+    }
+    if (slots_.empty()) return;
+    std::size_t i = slot_of(k);
+    for (; !(slots_[i] == k); i = (i + 1) & mask_)
+      if (is_zero(slots_[i])) return;
+    for (std::size_t j = (i + 1) & mask_; !is_zero(slots_[j]); j = (j + 1) & mask_) {
+      const std::size_t home = slot_of(slots_[j]);
+      // slots_[j] may move to the hole at i unless its home lies cyclically in (i, j].
+      if (((j - home) & mask_) >= ((j - i) & mask_)) {
+        slots_[i] = slots_[j];
+        i = j;
+      }
+    }
+    slots_[i] = NodeKey{};
+    --size_;
+  }
+
+private:
+  static bool is_zero(const NodeKey& k) { return k.a == 0 && k.b == 0; }
+  std::size_t slot_of(const NodeKey& k) const { return static_cast<std::size_t>(k.a ^ (k.b >> 7)) & mask_; }
+  void grow() {
+    std::vector<NodeKey> old(slots_.empty() ? 1024 : slots_.size() * 2);
+    old.swap(slots_);
+    mask_ = slots_.size() - 1;
+    size_ = 0;
+    for (const NodeKey& k : old)
+      if (!is_zero(k)) insert(k);
+  }
+  std::vector<NodeKey> slots_;
+  std::size_t mask_ = 0, size_ = 0;
+  bool has_zero_ = false;
+};
+
 inline uint64_t mix64(uint64_t z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
@@ -349,7 +408,7 @@ private:
   };
   state::BigVector<Saved> saved_;   // per stack depth: the keys before the frame's change
   state::BigVector<NodeKey> path_;  // per stack depth: the key its node put on on_path_
-  std::unordered_set<NodeKey, NodeKeyHash> on_path_;
+  KeySet on_path_;
   bool repeats_on_path(uint32_t scope);
   NodeKey network_key() const;
   Saved& saved_at_top() {
@@ -469,7 +528,7 @@ bool Search::repeats_on_path(uint32_t scope) {
     // decomposed (its scope), so the scope is part of the node.
     if (scope != net_.root()) add_key(k, element_key(kListTag, net_.node(scope).task, 0xffffffffu));
   }
-  if (!on_path_.insert(k).second) return true;
+  if (!on_path_.insert(k)) return true;
   if (!visited_) path_.push_back(k);
   return false;
 }
