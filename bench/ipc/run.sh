@@ -13,11 +13,11 @@
 # For every problem, one after another (never in parallel, so times are not shared):
 #   chop plan DOMAIN PROBLEM --format ipc --stats --time-limit SECONDS [FLAGS]
 # then `chop validate DOMAIN PROBLEM PLAN` on the plan it printed. Prints a table
-#   domain  problem  result  seconds  nodes  MiB
+#   domain  problem  result  seconds  search  nodes  MiB
 # where result is solved (plan found and valid), INVALID (found, rejected by validate),
 # timeout, no-plan, input-error (with chop's first message in OUT/*.err), or crash;
-# seconds is the wall time of the whole `chop plan` process (start, reading, search),
-# nodes and MiB chop's own --stats. Then totals: problems, solved, median time of the
+# seconds is the wall time of the whole `chop plan` process (start, reading, search,
+# writing), search, nodes and MiB chop's own --stats (search seconds, peak memory). Then totals: problems, solved, median time of the
 # solved, and the solved count per domain. Plans and messages stay in OUT (default
 # a temporary folder, printed at the end).
 set -euo pipefail
@@ -69,15 +69,15 @@ stat_of() { local v; v=$(sed -n "s/^$2: \([0-9.]*\).*/\1/p" "$1" | head -1); ech
 echo "chop: $CHOP ($(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?'))"
 echo "set: $SET, limit ${LIMIT}s, flags: ${FLAGS:-(defaults)}"
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg), cores: $(nproc)"
-printf '%-28s %-28s %-12s %8s %10s %8s\n' domain problem result seconds nodes MiB
+printf '%-28s %-28s %-12s %8s %8s %10s %8s\n' domain problem result seconds search nodes MiB
 declare -A SOLVED_IN TOTAL_IN
-SOLVED_TIMES=()
+SOLVED_TIMES=() SEARCH_TIMES=()
 TOTAL=0 SOLVED=0 INVALID=0
 for dir in "$SET"/*/; do
   dir=${dir%/}
   dom=$(basename "$dir")
   for prob in "$dir"/*.hddl; do
-    [[ -f $prob ]] && is_problem "$prob" || continue
+    if ! { [[ -f $prob ]] && is_problem "$prob"; }; then continue; fi
     p=$(basename "$prob")
     domain=$(domain_for "$dir" "$p")
     [[ -n $domain ]] || { printf '%-28s %-28s %-12s\n' "$dom" "$p" no-domain; continue; }
@@ -93,7 +93,7 @@ for dir in "$SET"/*/; do
     case $code in
       0)
         if "$CHOP" validate "$domain" "$prob" "$key.ipc" >"$key.validate" 2>&1; then
-          result=solved SOLVED=$((SOLVED + 1)); SOLVED_IN[$dom]=$((${SOLVED_IN[$dom]:-0} + 1)); SOLVED_TIMES+=("$secs")
+          result=solved SOLVED=$((SOLVED + 1)); SOLVED_IN[$dom]=$((${SOLVED_IN[$dom]:-0} + 1)); SOLVED_TIMES+=("$secs"); SEARCH_TIMES+=("$(stat_of "$key.err" time)")
         else
           result=INVALID INVALID=$((INVALID + 1))
         fi ;;
@@ -103,15 +103,17 @@ for dir in "$SET"/*/; do
       20) result=input-error ;;
       *) result="crash($code)" ;;
     esac
-    printf '%-28s %-28s %-12s %8.2f %10s %8s\n' "$dom" "$p" "$result" "$secs" "$(stat_of "$key.err" nodes)" "$(stat_of "$key.err" 'peak memory')"
+    printf '%-28s %-28s %-12s %8.2f %8s %10s %8s\n' "$dom" "$p" "$result" "$secs" "$(stat_of "$key.err" time)" "$(stat_of "$key.err" nodes)" "$(stat_of "$key.err" 'peak memory')"
   done
 done
-median=-
-if ((${#SOLVED_TIMES[@]})); then
-  median=$(printf '%s\n' "${SOLVED_TIMES[@]}" | sort -g | awk '{a[NR]=$1} END {printf "%.3f", (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}')
-fi
+# The median of the numbers given as arguments, or "-".
+median_of() {
+  (($#)) || { echo -; return; }
+  printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {printf "%.4f", (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'
+}
 echo
-echo "total: $TOTAL problems, $SOLVED solved (every plan accepted by chop validate), $INVALID invalid; median time of the solved: ${median} s"
+echo "total: $TOTAL problems, $SOLVED solved (every plan accepted by chop validate), $INVALID invalid"
+echo "median of the solved: $(median_of "${SOLVED_TIMES[@]}") s wall (the process), $(median_of "${SEARCH_TIMES[@]}") s search"
 echo -n "solved per domain:"
 for dom in $(printf '%s\n' "${!TOTAL_IN[@]}" | sort); do echo -n " $dom ${SOLVED_IN[$dom]:-0}/${TOTAL_IN[$dom]};"; done
 echo
