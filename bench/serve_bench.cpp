@@ -2,9 +2,10 @@
 //  1. POST /requests latency, 16 clients together sending 1,000 requests/s (paced);
 //  2. the time from an action's done to the next action, with 50 open requests;
 //  3. 1. again while 100 /events streams are open and read;
-//  4. the server's memory (VmRSS) as 100,000 requests are submitted and run to done.
+//  4. the server's memory (VmRSS) as 100,000 requests are submitted and run to done, at
+//     10%, 50% and 100% of them, with the number of requests the server still holds.
 // Every loop is bounded in count and time; only 127.0.0.1 is used.
-//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N]
+//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory]
 #include <httplib.h>
 
 #include <algorithm>
@@ -117,28 +118,17 @@ void done_to_next(const Setup& s, int open, int rounds) {
               percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0));
 }
 
-}  // namespace
+// A counter of the /schedule reply: "retired": 12 -> "12".
+std::string schedule_field(httplib::Client& cli, const Setup& s, const std::string& field) {
+  auto sched = cli.Get("/schedule", auth(s));
+  if (!sched) return "?";
+  std::size_t at = sched->body.find("\"" + field + "\":");
+  if (at == std::string::npos) return "?";
+  std::string v = sched->body.substr(at + field.size() + 3, 12);
+  return v.substr(0, v.find_first_of(",}"));
+}
 
-int main(int argc, char** argv) {
-  if (argc < 4) {
-    std::fprintf(stderr, "usage: serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N]\n");
-    return 2;
-  }
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each figure as soon as it is measured
-  Setup s;
-  s.port = std::atoi(argv[1]);
-  std::ifstream(argv[2]) >> s.token;
-  s.pid = std::atoi(argv[3]);
-  int requests = 10'000, memory_requests = 100'000;
-  double rate = 1000;
-  for (int i = 4; i + 1 < argc; i += 2) {
-    std::string k = argv[i];
-    if (k == "--requests") requests = std::atoi(argv[i + 1]);
-    if (k == "--rate") rate = std::atof(argv[i + 1]);
-    if (k == "--memory-requests") memory_requests = std::atoi(argv[i + 1]);
-  }
-  std::printf("server RSS at start: %ld KiB\n", rss_kib(s.pid));
-
+void load_tests(const Setup& s, int requests, double rate) {
   int errors = 0;
   auto t0 = Clock::now();
   auto lat = submit_load(s, 16, requests, rate, errors);
@@ -172,12 +162,15 @@ int main(int argc, char** argv) {
               received.load());
   stop = true;
   for (auto& t : streams) t.join();
+  std::printf("server RSS after the load tests: %ld KiB\n", rss_kib(s.pid));
+}
 
-  // Memory: requests submitted and run to done, in batches.
+// Requests submitted and run to done, in batches of 100, as a robot would: each action
+// claimed and reported done.
+void memory(const Setup& s, int memory_requests) {
   httplib::Client cli("127.0.0.1", s.port);
   cli.set_keep_alive(true);
   cli.set_tcp_nodelay(true);
-  std::printf("server RSS after the load tests: %ld KiB\n", rss_kib(s.pid));
   drain(cli, s, 10'000'000);
   int submitted = 0;
   long actions = 0;
@@ -187,7 +180,36 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 100; ++i) cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[i % 2] + "\"}", "application/json");
       actions += drain(cli, s, 100'000);
     }
-    std::printf("after %d more requests and %ld actions run to done (%.1f s): server RSS %ld KiB\n", submitted, actions, ms_since(mt) / 1000, rss_kib(s.pid));
+    std::printf("after %d more requests and %ld actions run to done (%.1f s): server RSS %ld KiB; requests %s, retired %s, done %s\n", submitted,
+                actions, ms_since(mt) / 1000, rss_kib(s.pid), schedule_field(cli, s, "requests").c_str(), schedule_field(cli, s, "retired").c_str(),
+                schedule_field(cli, s, "done").c_str());
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory]\n");
+    return 2;
+  }
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each figure as soon as it is measured
+  Setup s;
+  s.port = std::atoi(argv[1]);
+  std::ifstream(argv[2]) >> s.token;
+  s.pid = std::atoi(argv[3]);
+  int requests = 10'000, memory_requests = 100'000;
+  double rate = 1000;
+  bool only_memory = false;
+  for (int i = 4; i + 1 < argc; i += 2) {
+    std::string k = argv[i];
+    if (k == "--requests") requests = std::atoi(argv[i + 1]);
+    if (k == "--rate") rate = std::atof(argv[i + 1]);
+    if (k == "--memory-requests") memory_requests = std::atoi(argv[i + 1]);
+    if (k == "--only") only_memory = std::string(argv[i + 1]) == "memory";
+  }
+  std::printf("server RSS at start: %ld KiB\n", rss_kib(s.pid));
+  if (!only_memory) load_tests(s, requests, rate);
+  memory(s, memory_requests);
   return 0;
 }

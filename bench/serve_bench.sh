@@ -2,6 +2,8 @@
 # chop serve under load on the loopback: starts the server on the home example with a
 # journal (every accepted call is fdatasynced before its reply), runs bench/serve_bench
 # against it, and stops it.  bench/serve_bench.sh [BUILD_DIR] [serve_bench options]
+# CHOP_BENCH_JOURNAL=0: no journal. CHOP_BENCH_SERVE_ARGS: more options for chop serve
+# (say "--keep-finished 0", to see memory grow without the retiring window).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build/release}"
@@ -9,7 +11,7 @@ shift || true
 home="$root/examples/home-dynamic"
 work="$(mktemp -d)"
 "$build/chop" serve "$home/domain.jshop" "$home/problem.jshop" --priorities "$home/home.priorities" --durations "$home/home.durations" \
-  --port 0 $([ "${CHOP_BENCH_JOURNAL:-1}" = 0 ] || echo --journal "$work/journal") --token-file "$work/token" > "$work/out" &
+  --port 0 $([ "${CHOP_BENCH_JOURNAL:-1}" = 0 ] || echo --journal "$work/journal") --token-file "$work/token" ${CHOP_BENCH_SERVE_ARGS:-} > "$work/out" &
 pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
 for _ in $(seq 100); do grep -q listening "$work/out" 2>/dev/null && break; sleep 0.05; done

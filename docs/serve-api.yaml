@@ -39,7 +39,10 @@ paths:
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
     get:
-      summary: Every request the server holds, in arrival order
+      summary: >
+        The working set, in arrival order: every unfinished request and the most recently
+        finished ones (chop serve --keep-finished, default 1,000); older finished requests
+        are retired (counted in `retired`, and in GET /schedule's totals)
       responses:
         "200": {description: the requests, content: {application/json: {schema: {$ref: "#/components/schemas/RequestList"}}}}
         "401": {$ref: "#/components/responses/Error"}
@@ -50,7 +53,8 @@ paths:
       responses:
         "200": {description: the request, content: {application/json: {schema: {$ref: "#/components/schemas/Request"}}}}
         "401": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
+        "404": {description: no request was ever given this id, content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "410": {$ref: "#/components/responses/Retired"}
     delete:
       summary: Cancel a request that has not finished
       parameters: [{$ref: "#/components/parameters/IdempotencyKey"}]
@@ -59,6 +63,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
+        "410": {$ref: "#/components/responses/Retired"}
   /actions/next:
     post:
       summary: The action the robot must run now (the same one again while it runs)
@@ -113,13 +118,17 @@ paths:
         "422": {$ref: "#/components/responses/Error"}
   /plan:
     get:
-      summary: The current plan, the running action first
+      summary: >
+        The current plan: its remaining steps in order (the running action first), and its
+        decomposition, part by part, each a plan as `chop plan --format json` writes it
       responses:
         "200": {description: the plan, content: {application/json: {schema: {$ref: "#/components/schemas/Plan"}}}}
         "401": {$ref: "#/components/responses/Error"}
   /schedule:
     get:
-      summary: Every request with its times; unfinished ones forecast from the plan
+      summary: >
+        The working set's requests with their times (unfinished ones forecast from the plan),
+        and totals over every request since the journal began, retired ones included
       responses:
         "200": {description: the schedule, content: {application/json: {schema: {$ref: "#/components/schemas/Schedule"}}}}
         "401": {$ref: "#/components/responses/Error"}
@@ -155,22 +164,36 @@ components:
     Error:
       description: refused; nothing changed
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Retired:
+      description: >
+        the request finished and left the working set (more than --keep-finished requests
+        finished after it); its record lives on in the journal (`chop run --journal`)
+      content: {application/json: {schema: {$ref: "#/components/schemas/Retired"}}}
   schemas:
     Error:
       type: object
       required: [error]
       additionalProperties: false
       properties:
-        error:
-          type: object
-          required: [message, file, line, column, rendered]
-          additionalProperties: false
-          properties:
-            message: {type: string}
-            file: {type: string, description: "'request' (the task text), 'request body' (the JSON), 'world.add[0]', ..."}
-            line: {type: integer, minimum: 0}
-            column: {type: integer, minimum: 0}
-            rendered: {type: string, description: "compiler-style: file:line:col: error: message, the line, a caret"}
+        error: {$ref: "#/components/schemas/ErrorDetail"}
+    ErrorDetail:
+      type: object
+      required: [message, file, line, column, rendered]
+      additionalProperties: false
+      properties:
+        message: {type: string}
+        file: {type: string, description: "'request' (the task text), 'request body' (the JSON), 'world.add[0]', ..."}
+        line: {type: integer, minimum: 0}
+        column: {type: integer, minimum: 0}
+        rendered: {type: string, description: "compiler-style: file:line:col: error: message, the line, a caret"}
+    Retired:
+      type: object
+      required: [id, status, error]
+      additionalProperties: false
+      properties:
+        id: {type: integer, minimum: 0}
+        status: {type: string, enum: [retired]}
+        error: {$ref: "#/components/schemas/ErrorDetail"}
     Health:
       type: object
       required: [status]
@@ -210,9 +233,11 @@ components:
         preemptions: {type: integer, minimum: 0}
     RequestList:
       type: object
-      required: [requests]
+      required: [requests, retired]
       additionalProperties: false
-      properties: {requests: {type: array, items: {$ref: "#/components/schemas/Request"}}}
+      properties:
+        requests: {type: array, items: {$ref: "#/components/schemas/Request"}}
+        retired: {type: integer, minimum: 0, description: finished requests no longer listed}
     Action:
       type: object
       required: [id, action, name, args, request, cost, duration, start, lease_end]
@@ -255,7 +280,7 @@ components:
       properties: {status: {type: string, enum: [accepted]}}
     Plan:
       type: object
-      required: [running, steps]
+      required: [running, steps, plans]
       additionalProperties: false
       properties:
         running:
@@ -273,13 +298,81 @@ components:
               cost: {type: number}
               duration: {type: number}
               running: {type: boolean}
+        plans:
+          description: >
+            The decomposition of the current plan, one part per planner call that made it,
+            in the order the robot runs them: with the priority and arrival policies one part
+            per request, with jshop2 one for every request together. The primitive leaves
+            whose step is past `executed`, in step order and part after part, are `steps`.
+          type: array
+          items:
+            type: object
+            required: [requests, roots, executed, plan]
+            additionalProperties: false
+            properties:
+              requests: {type: array, items: {type: integer, minimum: 0}, description: the requests this part serves}
+              roots: {type: array, items: {type: array, items: {type: integer, minimum: 0}}, description: "for each of requests, its root nodes in plan.tree"}
+              executed: {type: integer, minimum: 0, description: steps of this part already done}
+              plan: {$ref: "#/components/schemas/PlanJson"}
+    PlanJson:
+      description: one element of "plans" in `chop plan --format json` (docs/json-format.md)
+      type: object
+      required: [number, part, cost, counts, steps, tree]
+      additionalProperties: false
+      properties:
+        number: {type: integer, minimum: 1}
+        part: {type: integer, minimum: 0}
+        cost: {type: number}
+        counts:
+          type: object
+          required: [actions, tasks, nodes]
+          additionalProperties: false
+          properties: {actions: {type: integer}, tasks: {type: integer}, nodes: {type: integer}}
+        steps:
+          type: array
+          items:
+            type: object
+            required: [number, action, name, arguments, cost]
+            additionalProperties: false
+            properties:
+              number: {type: integer, minimum: 1}
+              action: {type: string}
+              name: {type: string}
+              arguments: {type: array, items: {type: string}}
+              cost: {type: number}
+        tree:
+          type: object
+          required: [roots, nodes]
+          additionalProperties: false
+          properties:
+            roots: {type: array, items: {type: integer, minimum: 0}}
+            nodes:
+              type: array
+              items:
+                type: object
+                required: [id, task, primitive, parent, children, steps]
+                additionalProperties: false
+                properties:
+                  id: {type: integer, minimum: 0}
+                  task: {type: string}
+                  primitive: {type: boolean}
+                  step: {type: integer, minimum: 1, nullable: true, description: "primitive: its step's number; null for a step the search dropped"}
+                  method: {type: string}
+                  method_index: {type: integer}
+                  branch: {type: string, nullable: true}
+                  branch_index: {type: integer}
+                  parent: {type: integer, nullable: true}
+                  children: {type: array, items: {type: integer, minimum: 0}}
+                  steps: {type: array, items: {type: integer, minimum: 1}, description: the step numbers below this node}
     Schedule:
       type: object
-      required: [policy, rows, requests, done, impossible, cancelled, unfinished, total_response, mean_response, max_response, makespan, categories]
+      required: [policy, rows, requests, done, impossible, cancelled, unfinished, total_response, mean_response, max_response, makespan, categories, retired]
       additionalProperties: false
       properties:
         policy: {type: string, enum: [priority, arrival, jshop2]}
+        retired: {type: integer, minimum: 0, description: finished requests left out of rows; every total below counts them}
         rows:
+          description: the working set (as GET /requests)
           type: array
           items:
             type: object

@@ -52,6 +52,7 @@ const char* state_kind(chop::StateError::Kind k) {
     case chop::StateError::Kind::UNKNOWN_REQUEST: return "unknown_request";
     case chop::StateError::Kind::UNKNOWN_ACTION: return "unknown_action";
     case chop::StateError::Kind::NOT_RUNNING: return "not_running";
+    case chop::StateError::Kind::RETIRED: return "retired";
   }
   return "unknown";
 }
@@ -311,7 +312,7 @@ chop::ExecPolicy policy_of(const std::string& s) {
 
 chop::ExecutiveOptions executive_options(const std::string& policy, const std::string& order, int preempt_rank, bool submit_problem_tasks,
                                          bool keep_log, bool replan_every_action, uint64_t node_limit, std::optional<double> time_limit,
-                                         uint64_t max_depth) {
+                                         uint64_t max_depth, std::size_t keep_finished = 0) {
   chop::ExecutiveOptions o;
   o.policy = policy_of(policy);
   if (order == "optimal") o.order = chop::RequestOrder::OPTIMAL;
@@ -323,6 +324,7 @@ chop::ExecutiveOptions executive_options(const std::string& policy, const std::s
   o.node_limit = node_limit;
   o.time_limit_seconds = time_limit.value_or(0);
   o.max_depth = max_depth;
+  o.keep_finished = keep_finished;
   return o;
 }
 
@@ -753,15 +755,17 @@ the state (an unknown id, done() for an action not running) raises chop.StateErr
       .def(
           "start",
           [](PyExecutive& e, const std::string& policy, const std::string& order, int preempt_rank, bool submit_problem_tasks, bool keep_log,
-             bool replan_every_action, uint64_t node_limit, OptTime time_limit, uint64_t max_depth) {
-            auto o = executive_options(policy, order, preempt_rank, submit_problem_tasks, keep_log, replan_every_action, node_limit, time_limit, max_depth);
+             bool replan_every_action, uint64_t node_limit, OptTime time_limit, uint64_t max_depth, std::size_t keep_finished) {
+            auto o = executive_options(policy, order, preempt_rank, submit_problem_tasks, keep_log, replan_every_action, node_limit, time_limit, max_depth,
+                                       keep_finished);
             e.call_checked([&] { e.ex.start(o); });
           },
           py::kw_only(), py::arg("policy") = "priority", py::arg("order") = "table", py::arg("preempt_rank") = 1, py::arg("submit_problem_tasks") = true,
           py::arg("keep_log") = true, py::arg("replan_every_action") = false, py::arg("node_limit") = 200'000, py::arg("time_limit") = py::none(),
-          py::arg("max_depth") = 1'000'000,
+          py::arg("max_depth") = 1'000'000, py::arg("keep_finished") = 0,
           "Checks what was loaded and starts the clock. policy: 'priority', 'arrival' or 'jshop2'; order: 'table' or 'optimal'; "
-          "categories of rank <= preempt_rank preempt (0: none); node_limit, time_limit, max_depth: limits of each planner call.")
+          "categories of rank <= preempt_rank preempt (0: none); node_limit, time_limit, max_depth: limits of each planner call; "
+          "keep_finished: finished requests held beyond this many are retired (0: all are held).")
       .def_property_readonly("started", [](PyExecutive& e) { return e.ex.started(); })
       .def_property_readonly("warnings", [](PyExecutive& e) { return e.ex.warnings(); })
       .def("submit", [](PyExecutive& e, const std::string& task, OptTime time, const std::string& source) { return e.call_checked([&] { return e.ex.submit(task, time, source); }); },

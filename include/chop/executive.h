@@ -39,6 +39,7 @@
 // action id, done() for an action that is not running) throws chop::StateError.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -80,6 +81,11 @@ struct ExecutiveOptions {
   int preempt_rank = 1;               // categories with rank <= this preempt; 0: none do
   bool submit_problem_tasks = true;   // the problem's task list becomes requests at time 0
   bool keep_log = true;               // keep every event for log(); handlers get them either way
+  // Finished requests (done, impossible, cancelled) kept beyond this many, oldest finished
+  // first, are retired: requests() and schedule().rows leave them out, request(id) throws
+  // StateError RETIRED, and the schedule's totals still count them. For a long-running
+  // executive (chop serve keeps 1,000); 0 keeps every request, as a finite run wants.
+  std::size_t keep_finished = 0;
   bool replan_every_action = false;   // replan at every action boundary, not only after a change
   // Limits of each planner call.
   uint64_t node_limit = 200'000;
@@ -142,9 +148,10 @@ struct ScheduleRow {
   uint32_t actions = 0, failures = 0, preemptions = 0;
 };
 
+// The totals count every request the executive was given, retired ones included.
 struct Schedule {
   ExecPolicy policy = ExecPolicy::PRIORITY;
-  std::vector<ScheduleRow> rows;  // in arrival order
+  std::vector<ScheduleRow> rows;  // the requests held (not retired), in arrival order
   std::size_t requests = 0, done = 0, impossible = 0, cancelled = 0, unfinished = 0;
   double total_response = 0, mean_response = 0, max_response = 0;
   double makespan = 0;  // the last finish of a request done
@@ -155,6 +162,7 @@ struct Schedule {
     double total_response = 0;
   };
   std::vector<Category> categories;  // by rank
+  std::size_t retired = 0;  // finished requests left out of `rows` (keep_finished)
 };
 
 // One step of the current plan, in the order the robot will run them.
@@ -183,6 +191,7 @@ public:
     UNKNOWN_REQUEST,  // no request has this id
     UNKNOWN_ACTION,   // no action has this id
     NOT_RUNNING,      // the action is not the one running (already reported, or superseded)
+    RETIRED,          // the request finished and was retired (ExecutiveOptions::keep_finished)
   };
   StateError(Kind kind, const std::string& what) : std::logic_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
@@ -224,7 +233,7 @@ public:
   // A request arrives; returns its id. `source` names the text in error messages.
   uint32_t submit(const std::string& task, std::optional<double> time = std::nullopt, const std::string& source = "request");
   // Cancels a request that has not finished; returns false when it had (done, impossible
-  // or cancelled). An action of it that is running goes on until it is reported; nothing
+  // or cancelled, retired or not). An action of it that is running goes on until it is reported; nothing
   // more is done for it.
   bool cancel(uint32_t request, std::optional<double> time = std::nullopt);
 
@@ -243,10 +252,16 @@ public:
 
   // What the executive knows now.
   std::optional<Action> running() const;
-  std::vector<RequestInfo> requests() const;
-  RequestInfo request(uint32_t id) const;  // throws StateError for an unknown id
+  std::vector<RequestInfo> requests() const;  // those held: every unfinished one, the recent finished
+  RequestInfo request(uint32_t id) const;  // throws StateError for an unknown or retired id
   Schedule schedule() const;
   std::vector<PlannedStep> plan() const;   // the remaining actions of the current plan
+  // The current plan with its decomposition, as a JSON array, one element per part of the
+  // plan in the order the robot runs them: {"requests": [ids], "roots": [[node ids] per
+  // request], "executed": steps of it done, "plan": {...}}, where "plan" is a plan as
+  // `chop plan --format json` writes it (docs/json-format.md: steps, and the tree with
+  // "roots" and "nodes"). The leaves whose step is past "executed" are plan()'s steps.
+  std::string plan_json() const;
   std::vector<std::string> world() const;  // the atoms that hold, in insertion order
   std::vector<Event> log() const;          // with keep_log; empty otherwise
   std::vector<TaskKind> task_kinds() const;  // the domain's tasks with their categories

@@ -179,6 +179,23 @@ def test_state_errors():
     assert e.value.kind == "unknown_request"
 
 
+def test_finished_requests_beyond_keep_finished_are_retired():
+    ex = chop.Executive()
+    load(ex, False)
+    ex.start(keep_finished=1, submit_problem_tasks=False)
+    first = ex.submit("(open_tv tv)", time=0.0)
+    ex.submit("(open_tv tv)", time=0.0)
+    t = 0.0
+    while (a := ex.next_action(time=t)) is not None:
+        t += 1.0
+        ex.done(a.id, time=t)
+    assert len(ex.requests()) == 1
+    with pytest.raises(chop.StateError) as e:
+        ex.request(first)
+    assert e.value.kind == "retired"
+    assert ex.cancel(first, time=t) is False
+
+
 def test_cancel_and_world():
     ex = chop.Executive()
     load(ex, False)

@@ -9,6 +9,7 @@
 #include "exec/events.h"
 #include "exec/executive.h"
 #include "exec/simulation.h"
+#include "io/json_writer.h"
 #include "io/run_html.h"
 #include "io/run_report.h"
 #include "lang/loader.h"
@@ -110,6 +111,7 @@ Schedule to_public(const lang::TermStore& ts, const exec::ExecSchedule& s) {
   out.max_response = t.max_response;
   out.makespan = t.makespan;
   for (const auto& c : t.categories) out.categories.push_back({c.name, c.rank, c.done, c.total_response});
+  out.retired = s.retired;
   return out;
 }
 
@@ -119,6 +121,7 @@ exec::ExecutiveOptions internal_options(const ExecutiveOptions& o) {
   eo.order = o.order == RequestOrder::OPTIMAL ? exec::Order::OPTIMAL : exec::Order::TABLE;
   eo.preempt_rank = o.preempt_rank;
   eo.replan_every_action = o.replan_every_action;
+  eo.keep_finished = o.keep_finished;
   eo.limits = search::SearchLimits{1, o.time_limit_seconds, o.node_limit, o.max_depth};
   return eo;
 }
@@ -277,7 +280,7 @@ uint32_t Executive::submit(const std::string& task, std::optional<double> time, 
 bool Executive::cancel(uint32_t request, std::optional<double> time) {
   Impl& m = *impl_;
   exec::Executive& ex = m.live();
-  if (request >= ex.requests().size()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(request));
+  if (request >= ex.requests().issued()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(request));
   return ex.cancel(request, m.at(time));
 }
 
@@ -346,8 +349,11 @@ std::vector<RequestInfo> Executive::requests() const {
 }
 
 RequestInfo Executive::request(uint32_t id) const {
-  const auto& rs = impl_->live().requests();
-  if (id >= rs.size()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(id));
+  const exec::RequestTable& rs = impl_->live().requests();
+  if (id >= rs.issued()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(id));
+  if (rs.retired(id))
+    throw StateError(StateError::Kind::RETIRED, "request " + std::to_string(id) + " has finished and was retired from the working set (the " +
+                                                    std::to_string(impl_->options.keep_finished) + " most recently finished are kept)");
   return impl_->info(rs[id]);
 }
 
@@ -358,6 +364,16 @@ std::vector<PlannedStep> Executive::plan() const {
   for (const auto& s : impl_->live().planned_steps())
     out.push_back({impl_->text(s.action), s.request, s.cost, impl_->in.duration(s.action, s.cost), s.running});
   return out;
+}
+
+std::string Executive::plan_json() const {
+  const Impl& m = *impl_;
+  nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+  std::size_t number = 0;
+  for (const exec::Executive::Segment& s : m.live().agenda())
+    parts.push_back({{"requests", s.requests}, {"roots", s.roots}, {"executed", s.executed},
+                     {"plan", io::plan_object_json(m.in.model, s.plan, ++number)}});
+  return parts.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::vector<std::string> Executive::world() const {
@@ -399,7 +415,7 @@ std::string Executive::report(const std::string& format, const std::string& titl
   r.policy = static_cast<exec::Policy>(m.options.policy);
   r.log = m.internal_log;
   r.schedule = ex.schedule();
-  r.requests = ex.requests();
+  r.requests.assign(ex.requests().begin(), ex.requests().end());
   r.actions = m.executed;
   r.final_world = ex.world();
   r.stats = ex.stats();

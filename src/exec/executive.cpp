@@ -96,11 +96,91 @@ bool is_task_term(const lang::TermStore& ts, TermId t) {
   return ts.kind(t) == lang::TermKind::CONS && ts.kind(ts.head(t)) == lang::TermKind::SYMBOL && ts.ground(t);
 }
 
+ScheduleEntry entry_of(const Request& q) {
+  ScheduleEntry e;
+  e.request = q.id;
+  e.task = q.task;
+  e.category = q.category;
+  e.rank = q.rank;
+  e.status = q.status;
+  e.arrival = q.arrival;
+  e.deadline = q.deadline;
+  e.start = q.start;
+  e.finish = q.finish;
+  e.reason = q.reason;
+  e.actions = q.actions;
+  e.failures = q.failures;
+  e.preemptions = q.preemptions;
+  if (q.status == RequestStatus::DONE) e.response = q.finish - q.arrival;
+  return e;
+}
+
+// Counts one request into the totals; an open one's lateness runs to `now`.
+void add_to_totals(ScheduleTotals& tot, const ScheduleEntry& e, double now) {
+  if (e.deadline >= 0 && e.status != RequestStatus::IMPOSSIBLE && e.status != RequestStatus::CANCELLED) {
+    ++tot.deadlines;
+    // Done late, or still open (its forecast finish, else now) past the deadline.
+    double end = e.finish >= 0 ? e.finish : now;
+    if (end > e.deadline + 1e-9) {
+      ++tot.missed;
+      tot.total_lateness += end - e.deadline;
+      for (auto& c : tot.categories)
+        if (c.name == e.category) {
+          ++c.missed;
+          c.lateness += end - e.deadline;
+        }
+    } else if (e.status == RequestStatus::DONE) {
+      ++tot.met;
+    }
+  }
+  if (e.status == RequestStatus::DONE) {
+    ++tot.done;
+    tot.total_response += e.response;
+    tot.max_response = std::max(tot.max_response, e.response);
+    tot.makespan = std::max(tot.makespan, e.finish);
+    for (auto& c : tot.categories)
+      if (c.name == e.category) {
+        ++c.done;
+        c.total_response += e.response;
+      }
+  } else if (e.status == RequestStatus::IMPOSSIBLE) {
+    ++tot.impossible;
+  } else if (e.status == RequestStatus::CANCELLED) {
+    ++tot.cancelled;
+  } else {
+    ++tot.unfinished;
+  }
+}
+
 }  // namespace
+
+const Request* RequestTable::find(uint32_t id) const {
+  auto it = by_id_.find(id);
+  return it == by_id_.end() ? nullptr : &it->second;
+}
+
+const Request& RequestTable::operator[](uint32_t id) const {
+  const Request* q = find(id);
+  if (!q) throw std::out_of_range(retired(id) ? "request " + std::to_string(id) + " was retired" : "no request " + std::to_string(id));
+  return *q;
+}
+
+Request& RequestTable::operator[](uint32_t id) { return const_cast<Request&>(static_cast<const RequestTable&>(*this)[id]); }
+
+Request& RequestTable::add(Request r) {
+  r.id = issued_++;
+  return by_id_.emplace_hint(by_id_.end(), r.id, std::move(r))->second;
+}
+
+void RequestTable::retire(uint32_t id) { by_id_.erase(id); }
 
 Executive::Executive(const lang::Model& model, const logic::FunctionTable& functions, const priority::PriorityTable* table,
                      std::vector<TermId> initial_world, ExecutiveOptions options)
-    : model_(model), functions_(functions), table_(table), options_(std::move(options)), planner_(model, functions), world_(std::move(initial_world)) {}
+    : model_(model), functions_(functions), table_(table), options_(std::move(options)), planner_(model, functions), world_(std::move(initial_world)) {
+  if (table_)
+    for (const auto& c : table_->categories()) retired_totals_.categories.push_back({c.name, c.rank, 0, 0.0, 0, 0.0});
+  std::sort(retired_totals_.categories.begin(), retired_totals_.categories.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
+}
 
 std::string Executive::text(TermId t) const { return lang::term_text(*model_.terms, t); }
 
@@ -114,10 +194,41 @@ void Executive::add_log(double time, LogKind kind, int request, std::string text
 
 bool Executive::idle() const { return !running_ && open_.empty(); }
 
+void Executive::finished_now(uint32_t r) {
+  if (options_.keep_finished > 0) finished_.push_back(r);
+}
+
+// Called at the end of each call that changes the executive. A finished request still
+// named by the current plan (a cancelled one whose action is running, one served by a
+// shared JSHOP2 segment) is held until the plan lets it go. Retired requests take no
+// part in any decision: only open requests are planned and ordered.
+void Executive::retire_finished() {
+  if (options_.keep_finished == 0 || finished_.size() <= options_.keep_finished) return;
+  std::vector<uint32_t> named;
+  if (running_) named.push_back(running_->request);
+  for (const Segment& s : agenda_) {
+    named.insert(named.end(), s.requests.begin(), s.requests.end());
+    named.insert(named.end(), s.step_request.begin(), s.step_request.end());
+  }
+  std::sort(named.begin(), named.end());
+  std::size_t excess = finished_.size() - options_.keep_finished;
+  for (auto it = finished_.begin(); it != finished_.end() && excess > 0;) {
+    if (std::binary_search(named.begin(), named.end(), *it)) {
+      ++it;
+      continue;
+    }
+    add_to_totals(retired_totals_, entry_of(requests_[*it]), now_);
+    requests_.retire(*it);
+    ++retired_;
+    it = finished_.erase(it);
+    --excess;
+  }
+}
+
 uint32_t Executive::submit(TermId task, double time, double deadline) {
   now_ = std::max(now_, time);
   Request r;
-  r.id = static_cast<uint32_t>(requests_.size());
+  r.id = requests_.issued();
   r.task = task;
   r.arrival = time;
   r.deadline = deadline;
@@ -136,15 +247,16 @@ uint32_t Executive::submit(TermId task, double time, double deadline) {
   }
   if (detail.empty()) detail = " [not in the priority table]";
   if (deadline >= 0) detail += ", deadline " + fmt_time(deadline);
-  requests_.push_back(std::move(r));
-  uint32_t id = requests_.back().id;
+  uint32_t id = requests_.add(std::move(r)).id;
   add_log(time, LogKind::ARRIVE, static_cast<int>(id), text(task) + " arrives" + detail);
   if (!is_task_term(ts, task)) {
     mark_impossible(id, time, text(task) + " is not a ground task (name args...)");
+    retire_finished();
     return id;
   }
   open_.push_back(id);
   dirty_ = true;
+  retire_finished();
   return id;
 }
 
@@ -156,6 +268,7 @@ void Executive::change_world(const WorldChange& change, double time) {
   for (TermId a : change.add) t += " +" + text(a);
   add_log(time, LogKind::CHANGE, -1, std::move(t));
   dirty_ = true;
+  retire_finished();
 }
 
 std::optional<NextAction> Executive::next_action(double time) {
@@ -172,7 +285,10 @@ std::optional<NextAction> Executive::next_action(double time) {
       finish_requests(time);
       if (dirty_ && options_.choose) continue;  // a request needed no action: choose again
     }
-    if (agenda_.empty()) return std::nullopt;
+    if (agenda_.empty()) {
+      retire_finished();
+      return std::nullopt;
+    }
     Segment& s = agenda_.front();
     if (s.executed >= s.plan.steps.size()) continue;
     const search::PlanStep& step = s.plan.steps[s.executed];
@@ -192,6 +308,7 @@ std::optional<NextAction> Executive::next_action(double time) {
     running_effects_ = std::move(fx);
     running_start_ = time;
     add_log(time, LogKind::START, static_cast<int>(r), "start " + text(step.action) + " for " + text(q.task));
+    retire_finished();
     return running_;
   }
   throw std::logic_error("the executive made no progress");
@@ -208,6 +325,7 @@ void Executive::action_done(double time) {
   running_.reset();
   running_effects_.reset();
   finish_requests(time);
+  retire_finished();
 }
 
 void Executive::action_failed(const WorldChange& change, double time, const std::string& why) {
@@ -225,6 +343,7 @@ void Executive::action_failed(const WorldChange& change, double time, const std:
   running_.reset();
   running_effects_.reset();
   dirty_ = true;
+  retire_finished();
 }
 
 void Executive::finish_requests(double time) {
@@ -239,6 +358,7 @@ void Executive::finish_requests(double time) {
       q.finish = time;
       q.work.clear();
       open_.erase(std::find(open_.begin(), open_.end(), q.id));
+      finished_now(q.id);
       if (current_ == static_cast<int>(q.id)) current_ = -1;
       if (options_.choose) dirty_ = true;  // the robot is free: a moment of choice
       add_log(time, LogKind::DONE, static_cast<int>(q.id), text(q.task) + " done, response " + fmt_time(q.finish - q.arrival));
@@ -255,6 +375,7 @@ void Executive::mark_impossible(uint32_t r, double time, std::string reason) {
   q.reason = std::move(reason);
   q.work.clear();
   if (auto it = std::find(open_.begin(), open_.end(), r); it != open_.end()) open_.erase(it);
+  finished_now(r);
   if (current_ == static_cast<int>(r)) current_ = -1;
   drop_from_agenda(r);
   add_log(time, LogKind::IMPOSSIBLE, static_cast<int>(r), text(q.task) + " impossible: " + q.reason);
@@ -275,7 +396,8 @@ void Executive::drop_from_agenda(uint32_t r) {
 }
 
 bool Executive::cancel(uint32_t r, double time) {
-  if (r >= requests_.size()) throw std::out_of_range("no request " + std::to_string(r));
+  if (r >= requests_.issued()) throw std::out_of_range("no request " + std::to_string(r));
+  if (requests_.retired(r)) return false;  // it finished
   Request& q = requests_[r];
   if (finished(q.status)) return false;
   now_ = std::max(now_, time);
@@ -283,12 +405,14 @@ bool Executive::cancel(uint32_t r, double time) {
   q.finish = time;
   q.work.clear();
   if (auto it = std::find(open_.begin(), open_.end(), r); it != open_.end()) open_.erase(it);
+  finished_now(r);
   if (current_ == static_cast<int>(r)) current_ = -1;
   // The segment of a running action stays until the action is reported (action_done()
   // advances it); the replan at the next boundary leaves the request out.
   if (!(running_ && running_->request == r)) drop_from_agenda(r);
   dirty_ = true;
   add_log(time, LogKind::CANCEL, static_cast<int>(r), text(q.task) + " cancelled");
+  retire_finished();
   return true;
 }
 
@@ -606,85 +730,37 @@ std::string Executive::order_optimally(std::vector<uint32_t>& order, std::size_t
 ExecSchedule Executive::schedule() const {
   ExecSchedule out;
   out.policy = options_.policy;
-  for (const Request& q : requests_) {
-    ScheduleEntry e;
-    e.request = q.id;
-    e.task = q.task;
-    e.category = q.category;
-    e.rank = q.rank;
-    e.status = q.status;
-    e.arrival = q.arrival;
-    e.deadline = q.deadline;
-    e.start = q.start;
-    e.finish = q.finish;
-    e.reason = q.reason;
-    e.actions = q.actions;
-    e.failures = q.failures;
-    e.preemptions = q.preemptions;
-    if (q.status == RequestStatus::DONE) e.response = q.finish - q.arrival;
-    out.entries.push_back(std::move(e));
-  }
+  out.retired = retired_;
+  for (const Request& q : requests_) out.entries.push_back(entry_of(q));
+  // Entries are in id order: a request of the agenda (always held) is found by bisection.
+  auto entry = [&out](uint32_t id) -> ScheduleEntry& {
+    return *std::lower_bound(out.entries.begin(), out.entries.end(), id, [](const ScheduleEntry& e, uint32_t v) { return e.request < v; });
+  };
   // Forecast the unfinished ones from the agenda.
   double t = running_ ? running_start_ + duration_of(running_->action, running_->cost) : now_;
   for (const Segment& s : agenda_) {
     for (std::size_t i = 0; i < s.requests.size(); ++i) {
-      ScheduleEntry& e = out.entries[s.requests[i]];
+      ScheduleEntry& e = entry(s.requests[i]);
       if (finished(e.status)) continue;
       e.projected = true;
       if (e.start < 0) e.start = t;
       if (s.last_step[i] < static_cast<int>(s.executed)) e.finish = t;
     }
     for (uint32_t k = s.executed + (running_ && &s == &agenda_.front() ? 1u : 0u); k < s.plan.steps.size(); ++k) {
-      ScheduleEntry& e = out.entries[s.step_request[k]];
+      ScheduleEntry& e = entry(s.step_request[k]);
       if (finished(e.status)) continue;  // a cancelled request's steps, until the next replan drops them
       if (e.start < 0 || (e.projected && e.actions == 0 && e.start > t)) e.start = t;
       t += duration_of(s.plan.steps[k].action, s.plan.steps[k].cost);
       for (std::size_t i = 0; i < s.requests.size(); ++i)
-        if (s.last_step[i] == static_cast<int>(k) && !finished(out.entries[s.requests[i]].status)) out.entries[s.requests[i]].finish = t;
+        if (s.last_step[i] == static_cast<int>(k) && !finished(entry(s.requests[i]).status)) entry(s.requests[i]).finish = t;
     }
   }
   for (ScheduleEntry& e : out.entries)
     if (e.deadline >= 0 && e.finish >= 0) e.lateness = e.finish - e.deadline;
   ScheduleTotals& tot = out.totals;
-  tot.requests = requests_.size();
-  if (table_)
-    for (const auto& c : table_->categories()) tot.categories.push_back({c.name, c.rank, 0, 0.0, 0, 0.0});
-  std::sort(tot.categories.begin(), tot.categories.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
-  for (const ScheduleEntry& e : out.entries) {
-    if (e.deadline >= 0 && e.status != RequestStatus::IMPOSSIBLE && e.status != RequestStatus::CANCELLED) {
-      ++tot.deadlines;
-      // Done late, or still open (its forecast finish, else now) past the deadline.
-      double end = e.finish >= 0 ? e.finish : now_;
-      if (end > e.deadline + 1e-9) {
-        ++tot.missed;
-        tot.total_lateness += end - e.deadline;
-        for (auto& c : tot.categories)
-          if (c.name == e.category) {
-            ++c.missed;
-            c.lateness += end - e.deadline;
-          }
-      } else if (e.status == RequestStatus::DONE) {
-        ++tot.met;
-      }
-    }
-    if (e.status == RequestStatus::DONE) {
-      ++tot.done;
-      tot.total_response += e.response;
-      tot.max_response = std::max(tot.max_response, e.response);
-      tot.makespan = std::max(tot.makespan, e.finish);
-      for (auto& c : tot.categories)
-        if (c.name == e.category) {
-          ++c.done;
-          c.total_response += e.response;
-        }
-    } else if (e.status == RequestStatus::IMPOSSIBLE) {
-      ++tot.impossible;
-    } else if (e.status == RequestStatus::CANCELLED) {
-      ++tot.cancelled;
-    } else {
-      ++tot.unfinished;
-    }
-  }
+  tot = retired_totals_;
+  tot.requests = requests_.issued();
+  for (const ScheduleEntry& e : out.entries) add_to_totals(tot, e, now_);
   if (tot.done) tot.mean_response = tot.total_response / static_cast<double>(tot.done);
   return out;
 }

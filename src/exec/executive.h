@@ -26,7 +26,10 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -78,6 +81,51 @@ struct Request {
   std::vector<lang::TermId> work;  // remaining work as of the last plan (task terms)
 };
 
+// The requests an executive holds, by id: every unfinished one, and the finished ones not
+// yet retired (ExecutiveOptions::keep_finished). Ids are never reused; a retired id is one
+// given out that is no longer held. Iterates in id (arrival) order.
+class RequestTable {
+  using Map = std::map<uint32_t, Request>;
+
+public:
+  class const_iterator {
+  public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = Request;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const Request*;
+    using reference = const Request&;
+    explicit const_iterator(Map::const_iterator it) : it_(it) {}
+    const Request& operator*() const { return it_->second; }
+    const Request* operator->() const { return &it_->second; }
+    const_iterator& operator++() {
+      ++it_;
+      return *this;
+    }
+    bool operator==(const const_iterator& o) const { return it_ == o.it_; }
+    bool operator!=(const const_iterator& o) const { return it_ != o.it_; }
+
+  private:
+    Map::const_iterator it_;
+  };
+
+  uint32_t issued() const { return issued_; }          // ids 0 .. issued()-1 were given out
+  std::size_t size() const { return by_id_.size(); }   // requests held
+  const Request* find(uint32_t id) const;              // null when never issued or retired
+  bool retired(uint32_t id) const { return id < issued_ && !find(id); }
+  // The request with this id; throws std::out_of_range when it is not held.
+  const Request& operator[](uint32_t id) const;
+  Request& operator[](uint32_t id);
+  Request& add(Request r);  // gives it the next id
+  void retire(uint32_t id);
+  const_iterator begin() const { return const_iterator(by_id_.begin()); }
+  const_iterator end() const { return const_iterator(by_id_.end()); }
+
+private:
+  Map by_id_;
+  uint32_t issued_ = 0;
+};
+
 enum class LogKind : uint8_t { ARRIVE, REPLAN, PREEMPT, START, FINISH, FAIL, CHANGE, DONE, IMPOSSIBLE, NOTE, CANCEL };
 const char* log_kind_name(LogKind k);  // "arrive", "replan", ...
 
@@ -110,6 +158,10 @@ struct ExecutiveOptions {
   double optimal_time_limit = 0.003;
   int preempt_rank = 1;           // categories with rank <= this preempt (0: none do)
   bool log = true;                // keep the log (off for long runs)
+  // Finished requests (done, impossible, cancelled) held beyond this many, oldest
+  // finished first, leave the request table; the schedule's totals still count them.
+  // 0: every request is held (a finite run reports them all).
+  std::size_t keep_finished = 0;
   bool replan_every_action = false;  // replan at every boundary, not only after a change
   search::SearchLimits limits{1, 0.0, 200'000, 1'000'000};
   // How long an action lasts, for the projected schedule; default: its cost.
@@ -159,8 +211,9 @@ struct ScheduleTotals {
 
 struct ExecSchedule {
   Policy policy = Policy::PRIORITY;
-  std::vector<ScheduleEntry> entries;  // in arrival order
-  ScheduleTotals totals;
+  std::vector<ScheduleEntry> entries;  // the requests held, in arrival order
+  ScheduleTotals totals;               // over every request, retired ones included
+  std::size_t retired = 0;             // finished requests no longer held (not in entries)
 };
 
 class Executive {
@@ -195,7 +248,7 @@ public:
   // No action running and no request unfinished.
   bool idle() const;
 
-  const std::vector<Request>& requests() const { return requests_; }
+  const RequestTable& requests() const { return requests_; }
   const std::vector<LogEntry>& log() const { return log_; }
   const std::vector<lang::TermId>& world() const { return world_.atoms(); }
   ExecSchedule schedule() const;
@@ -209,15 +262,8 @@ public:
   };
   std::vector<PlannedStep> planned_steps() const;
 
-  struct Stats {
-    uint64_t replans = 0, planner_calls = 0, nodes = 0;
-    double replan_seconds = 0.0, max_replan_seconds = 0.0;
-    uint64_t optimal_exact = 0, optimal_heuristic = 0;  // OPTIMAL replans proven / by the heuristic
-  };
-  const Stats& stats() const { return stats_; }
-
-private:
-  // A plan for one or more requests, executed front to back.
+  // A plan for one or more requests, executed front to back; the current plan is the
+  // agenda, segment by segment.
   struct Segment {
     search::Plan plan;
     std::vector<uint32_t> step_request;   // request of each step
@@ -227,6 +273,16 @@ private:
     uint32_t executed = 0;                // steps done
   };
 
+  const std::vector<Segment>& agenda() const { return agenda_; }
+
+  struct Stats {
+    uint64_t replans = 0, planner_calls = 0, nodes = 0;
+    double replan_seconds = 0.0, max_replan_seconds = 0.0;
+    uint64_t optimal_exact = 0, optimal_heuristic = 0;  // OPTIMAL replans proven / by the heuristic
+  };
+  const Stats& stats() const { return stats_; }
+
+private:
   void replan(double time);
   std::string order_optimally(std::vector<uint32_t>& order, std::size_t fixed, double time);
   void take_choice(std::vector<uint32_t>& order, double time);
@@ -238,6 +294,8 @@ private:
   void mark_impossible(uint32_t r, double time, std::string reason);
   void drop_from_agenda(uint32_t r);
   void add_log(double time, LogKind kind, int request, std::string text);
+  void finished_now(uint32_t r);  // r just finished: a candidate for retiring
+  void retire_finished();         // drops the finished requests beyond keep_finished
   std::optional<search::Plan> plan_tasks(const std::vector<lang::TermId>& atoms, const lang::TaskTree& tasks, std::string& why);
   double duration_of(lang::TermId action, double cost) const;
   std::string text(lang::TermId t) const;
@@ -249,7 +307,10 @@ private:
   ExecutiveOptions options_;
   search::Planner planner_;
   World world_;
-  std::vector<Request> requests_;
+  RequestTable requests_;
+  std::deque<uint32_t> finished_;       // with keep_finished: held finished requests, oldest first
+  ScheduleTotals retired_totals_;       // the schedule's totals over the retired requests
+  std::size_t retired_ = 0;
   std::vector<uint32_t> open_;          // unfinished requests, in arrival order
   std::vector<Segment> agenda_;         // the current plan, segment by segment
   std::optional<NextAction> running_;

@@ -133,7 +133,7 @@ SimResult simulate(const lang::Model& model, const logic::FunctionTable& functio
   }
   out.log = ex.log();
   out.schedule = ex.schedule();
-  out.requests = ex.requests();
+  out.requests.assign(ex.requests().begin(), ex.requests().end());
   out.final_world = ex.world();
   out.stats = ex.stats();
   return out;

@@ -75,6 +75,27 @@ json schedule_json(const PlanReport& r, const priority::Schedule& s) {
 
 }  // namespace
 
+nlohmann::ordered_json plan_object_json(const lang::Model& model, const search::Plan& p, std::size_t number) {
+  static const search::SearchResult no_result;
+  const PlanReport r{model, no_result, "", nullptr};  // names tasks and methods from the model
+  json pj;
+  pj["number"] = number;
+  pj["part"] = p.part;
+  pj["cost"] = p.cost;
+  pj["counts"] = {{"actions", p.steps.size()}, {"tasks", detail::task_count(p)}, {"nodes", p.tree.nodes.size()}};
+  json steps = json::array();
+  for (std::size_t i = 0; i < p.steps.size(); ++i) steps.push_back(step_json(r, p.steps[i], i + 1));
+  pj["steps"] = std::move(steps);
+  auto below = detail::steps_below(p);
+  std::vector<uint32_t> parent(p.tree.nodes.size(), UINT32_MAX);
+  for (uint32_t i = 0; i < p.tree.nodes.size(); ++i)
+    for (uint32_t c : p.tree.nodes[i].children) parent[c] = i;
+  json nodes = json::array();
+  for (uint32_t i = 0; i < p.tree.nodes.size(); ++i) nodes.push_back(node_json(r, p, below, parent, i));
+  pj["tree"] = {{"roots", p.tree.roots}, {"nodes", std::move(nodes)}};
+  return pj;
+}
+
 nlohmann::ordered_json plan_json(const PlanReport& r) {
   json doc;
   doc["format"] = "chop-plan";
@@ -83,25 +104,7 @@ nlohmann::ordered_json plan_json(const PlanReport& r) {
   doc["problem"] = r.problem;
   doc["status"] = detail::status_name(r.result.status);
   json plans = json::array();
-  for (std::size_t k = 0; k < r.result.plans.size(); ++k) {
-    const search::Plan& p = r.result.plans[k];
-    json pj;
-    pj["number"] = k + 1;
-    pj["part"] = p.part;
-    pj["cost"] = p.cost;
-    pj["counts"] = {{"actions", p.steps.size()}, {"tasks", detail::task_count(p)}, {"nodes", p.tree.nodes.size()}};
-    json steps = json::array();
-    for (std::size_t i = 0; i < p.steps.size(); ++i) steps.push_back(step_json(r, p.steps[i], i + 1));
-    pj["steps"] = std::move(steps);
-    auto below = detail::steps_below(p);
-    std::vector<uint32_t> parent(p.tree.nodes.size(), UINT32_MAX);
-    for (uint32_t i = 0; i < p.tree.nodes.size(); ++i)
-      for (uint32_t c : p.tree.nodes[i].children) parent[c] = i;
-    json nodes = json::array();
-    for (uint32_t i = 0; i < p.tree.nodes.size(); ++i) nodes.push_back(node_json(r, p, below, parent, i));
-    pj["tree"] = {{"roots", p.tree.roots}, {"nodes", std::move(nodes)}};
-    plans.push_back(std::move(pj));
-  }
+  for (std::size_t k = 0; k < r.result.plans.size(); ++k) plans.push_back(plan_object_json(r.model, r.result.plans[k], k + 1));
   doc["plans"] = std::move(plans);
   doc["schedule"] = r.schedule ? schedule_json(r, *r.schedule) : json(nullptr);
   const auto& s = r.result.stats;

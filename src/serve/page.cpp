@@ -38,7 +38,8 @@ th,td{text-align:left;padding:.25em .4em;border-bottom:1px solid #eee;vertical-a
 .cat{display:inline-block;padding:0 .4em;border-radius:3px;color:#fff;font-size:.85em}
 .status-done{color:#2e7d32}.status-impossible{color:#c62828}.status-cancelled{color:#999}.status-running{font-weight:bold}
 .reason{color:#c62828;font-size:.85em}
-ol#plan li.running{font-weight:bold}
+#plan ul{list-style:none;margin:0;padding-left:1.1em}#plan>ul{padding-left:0}
+#plan li.running{font-weight:bold}#plan li.done{color:#999;text-decoration:line-through}#plan small{color:#777}
 #log{font:12px ui-monospace,monospace;max-height:14em;overflow:auto;margin:0;padding:0;list-style:none}
 #form-error{color:#c62828;white-space:pre;font:12px ui-monospace,monospace}
 form{display:flex;gap:.5em;flex-wrap:wrap;align-items:center}
@@ -57,12 +58,12 @@ svg text{font:11px system-ui,sans-serif}
 <button id="submit" type="submit">Add request</button></form>
 <div id="form-error"></div>
 <table id="queue"><thead><tr><th>#</th><th>Task</th><th>Category</th><th>Status</th><th>Arrival</th><th>Start</th><th>Finish</th><th></th></tr></thead><tbody></tbody></table></section>
-<section><h2>Current plan</h2><div id="running"></div><ol id="plan"></ol>
+<section><h2>Current plan</h2><div id="running"></div><div id="plan"></div>
 <h2>Events</h2><ul id="log"></ul></section>
 </main>
 <script>
 "use strict";
-const state = {requests: [], kinds: [], plan: {steps: [], running: null}, events: [], now: 0, actions: [], marks: []};
+const state = {requests: [], byId: {}, totals: null, kinds: [], plan: {steps: [], running: null, plans: []}, events: [], now: 0, actions: [], marks: []};
 const open = {};  // request -> the action running for it: {start, text}
 const el = id => document.getElementById(id);
 const esc = s => String(s).replace(/[&<>"']/g, c => ({"&":"&amp;","<":"&lt;",">":"&gt;","\"":"&quot;","'":"&#39;"}[c]));
@@ -78,15 +79,19 @@ async function api(method, path, body) {
 }
 
 async function refresh() {
-  const [q, p] = await Promise.all([api("GET", "/requests"), api("GET", "/plan")]);
-  if (q.status === 200) state.requests = q.json.requests;
+  const [q, p, t] = await Promise.all([api("GET", "/requests"), api("GET", "/plan"), api("GET", "/schedule")]);
+  if (q.status === 200) {
+    state.requests = q.json.requests;
+    state.byId = Object.fromEntries(state.requests.map(r => [r.id, r]));
+  }
   if (p.status === 200) state.plan = p.json;
+  if (t.status === 200) state.totals = t.json;
   draw();
 }
 let pending = null;
 function refreshSoon() { if (!pending) pending = setTimeout(() => { pending = null; refresh(); }, 100); }
 
-function category(r) { const q = state.requests[r]; return q ? q.category : ""; }
+function category(r) { const q = state.byId[r]; return q ? q.category : ""; }
 
 function onEvent(e) {
   state.events.push(e);
@@ -149,11 +154,31 @@ function drawAxis() {
   svg.innerHTML = s;
 }
 
+// One part of the plan as a nested list: the request's task, its methods, its actions
+// (struck through when done, bold while running).
+function planTree(part) {
+  const nodes = part.plan.tree.nodes;
+  const item = id => {
+    const n = nodes[id];
+    if (n.primitive) {
+      const cls = n.step !== null && n.step <= part.executed ? "done"
+        : n.step === part.executed + 1 && state.plan.running ? "running" : "";
+      return `<li class="${cls}" data-step="${n.step}">${esc(n.task)}</li>`;
+    }
+    return `<li>${esc(n.task)} <small>${esc(n.method)}${n.branch ? " · " + esc(n.branch) : ""}</small><ul>${n.children.map(item).join("")}</ul></li>`;
+  };
+  return part.requests.map((r, k) => `<ul data-request="${r}"><li><small>for request ${r}</small><ul>${part.roots[k].map(item).join("")}</ul></li></ul>`).join("");
+}
+
 function draw() {
   el("clock").textContent = fmt(state.now);
   const c = {waiting: 0, running: 0, done: 0, impossible: 0, cancelled: 0};
   for (const r of state.requests) c[r.status]++;
-  el("counts").textContent = Object.entries(c).map(([k, v]) => v + " " + k).join(" · ");
+  // Finished requests leave the queue after a while (retired); the totals still count them.
+  const t = state.totals;
+  if (t) Object.assign(c, {done: t.done, impossible: t.impossible, cancelled: t.cancelled});
+  el("counts").textContent = Object.entries(c).map(([k, v]) => v + " " + k).join(" · ") +
+    (t && t.retired ? ` (${t.retired} finished earlier, not in the queue)` : "");
   const body = el("queue").tBodies[0];
   body.innerHTML = state.requests.slice(-200).reverse().map(r => `<tr data-request="${r.id}" data-status="${r.status}">
     <td>${r.id}</td><td>${esc(r.task)}${r.reason ? `<div class="reason">${esc(r.reason)}</div>` : ""}</td>
@@ -163,7 +188,7 @@ function draw() {
     <td>${r.status === "waiting" || r.status === "running" ? `<button class="cancel" data-request="${r.id}">Cancel</button>` : ""}</td></tr>`).join("");
   const run = state.plan.running;
   el("running").innerHTML = run ? `Running: <b>${esc(run.action)}</b> for request ${run.request}` : "The robot is idle.";
-  el("plan").innerHTML = state.plan.steps.map(s => `<li class="${s.running ? "running" : ""}">${esc(s.action)} <small>for ${s.request}</small></li>`).join("");
+  el("plan").innerHTML = (state.plan.plans || []).map(planTree).join("");
   drawAxis();
 }
 

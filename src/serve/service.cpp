@@ -65,6 +65,7 @@ int state_status(const StateError& e) {
     case StateError::Kind::UNKNOWN_REQUEST:
     case StateError::Kind::UNKNOWN_ACTION: return 404;
     case StateError::Kind::NOT_RUNNING: return 409;
+    case StateError::Kind::RETIRED: return 410;
     case StateError::Kind::NOT_STARTED: return 503;
   }
   return 500;
@@ -160,6 +161,15 @@ std::optional<Reply> read_atoms(const Call& call, const json& j, const char* fie
     out.push_back(a.get<std::string>());
   }
   return std::nullopt;
+}
+
+// 410: the request finished long enough ago to have left the working set. The body
+// is an error, with the id and "status": "retired" for a program to tell it from 404.
+Reply retired_reply(uint32_t id, const StateError& e) {
+  json j = json::parse(error_json(plain(e.what())));
+  j["id"] = id;
+  j["status"] = "retired";
+  return json_reply(410, j);
 }
 
 }  // namespace
@@ -382,6 +392,7 @@ Reply Service::cancel(uint32_t id, const Call& call) {
     commit(op);
     return reply_for(op);
   } catch (const StateError& e) {
+    if (e.kind() == StateError::Kind::RETIRED) return retired_reply(id, e);
     return error_reply(state_status(e), e.what());
   }
 }
@@ -461,7 +472,7 @@ Reply Service::list_requests() const {
   std::lock_guard<std::mutex> lock(mutex_);
   json list = json::array();
   for (const RequestInfo& r : ex_.requests()) list.push_back(request_json(r));
-  return json_reply(200, {{"requests", list}});
+  return json_reply(200, {{"requests", list}, {"retired", ex_.schedule().retired}});
 }
 
 Reply Service::get_request(uint32_t id) const {
@@ -469,6 +480,7 @@ Reply Service::get_request(uint32_t id) const {
   try {
     return json_reply(200, request_json(ex_.request(id)));
   } catch (const StateError& e) {
+    if (e.kind() == StateError::Kind::RETIRED) return retired_reply(id, e);
     return error_reply(state_status(e), e.what());
   }
 }
@@ -481,7 +493,8 @@ Reply Service::plan() const {
   json running = nullptr;
   if (std::optional<Action> a = ex_.running())
     running = action_object(*a, a->start + std::max(options_.lease_min, options_.lease_factor * a->duration));
-  return json_reply(200, {{"running", running}, {"steps", steps}});
+  // The decomposition, in the JSON of `chop plan --format json`, written by the executive.
+  return json_reply(200, {{"running", running}, {"steps", steps}, {"plans", json::parse(ex_.plan_json())}});
 }
 
 Reply Service::schedule() const {
@@ -498,7 +511,8 @@ Reply Service::schedule() const {
   return json_reply(200, {{"policy", to_string(s.policy)}, {"rows", rows}, {"requests", s.requests}, {"done", s.done},
                           {"impossible", s.impossible}, {"cancelled", s.cancelled}, {"unfinished", s.unfinished},
                           {"total_response", s.total_response}, {"mean_response", s.mean_response},
-                          {"max_response", s.max_response}, {"makespan", s.makespan}, {"categories", cats}});
+                          {"max_response", s.max_response}, {"makespan", s.makespan}, {"categories", cats},
+                          {"retired", s.retired}});
 }
 
 Reply Service::health() const {

@@ -3,7 +3,9 @@
 // ids, and the event subscription.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
+#include <tuple>
 
 #include "chop/executive.h"
 #include "exec/events.h"
@@ -304,6 +306,95 @@ TEST(PublicExecutive, PlanShowsTheRemainingStepsAndTaskKindsTheirCategories) {
       EXPECT_EQ(k.arity, 1u);
     }
   EXPECT_TRUE(emergency);
+}
+
+// A busy day: every round a TV and a glass of water are asked for; every fifth glass is
+// cancelled while it waits, and every seventh round's first action fails once (the
+// executive replans). Run to idle at explicit times. Records the actions given and the
+// most finished requests held at once.
+struct BusyDay {
+  std::vector<std::string> actions;
+  std::size_t most_finished_held = 0;
+};
+
+BusyDay run_busy_day(Executive& ex, std::size_t keep_finished, int rounds) {
+  load_home(ex, true);
+  ExecutiveOptions o;
+  o.keep_finished = keep_finished;
+  ex.start(o);
+  BusyDay day;
+  auto count_held = [&] {
+    std::size_t finished = 0;
+    for (const RequestInfo& r : ex.requests()) finished += r.state == RequestState::DONE || r.state == RequestState::IMPOSSIBLE || r.state == RequestState::CANCELLED;
+    day.most_finished_held = std::max(day.most_finished_held, finished);
+  };
+  double t = 0;
+  for (int i = 0; i < rounds; ++i) {
+    ex.submit("(open_tv tv)", t);
+    uint32_t water = ex.submit("(send_water person1)", t);
+    if (i % 5 == 4) ex.cancel(water, t);
+    bool fail = i % 7 == 3;
+    while (std::optional<Action> a = ex.next_action(t)) {
+      day.actions.push_back(a->text);
+      t += a->duration;
+      if (fail) ex.failed(a->id, {}, t, "dropped it");
+      else ex.done(a->id, t);
+      fail = false;
+      count_held();
+    }
+    t += 1;
+  }
+  return day;
+}
+
+TEST(PublicExecutive, FinishedRequestsBeyondTheBoundAreRetiredWithTheSameDecisions) {
+  const int rounds = 30;
+  Executive all, bounded;
+  BusyDay full = run_busy_day(all, 0, rounds);
+  BusyDay kept = run_busy_day(bounded, 3, rounds);
+  // Retiring changes no decision: the same actions, the same log, the same totals.
+  EXPECT_EQ(kept.actions, full.actions);
+  expect_same_log(bounded.log(), all.log());
+  Schedule a = all.schedule(), b = bounded.schedule();
+  const std::size_t issued = all.requests().size();
+  EXPECT_EQ(a.retired, 0u);
+  EXPECT_EQ(b.retired, issued - 3);
+  EXPECT_EQ(b.requests, a.requests);
+  EXPECT_EQ(b.requests, issued);
+  EXPECT_EQ(std::make_tuple(b.done, b.impossible, b.cancelled, b.unfinished), std::make_tuple(a.done, a.impossible, a.cancelled, a.unfinished));
+  EXPECT_EQ(b.cancelled, static_cast<std::size_t>(rounds / 5));
+  EXPECT_DOUBLE_EQ(b.total_response, a.total_response);
+  EXPECT_DOUBLE_EQ(b.mean_response, a.mean_response);
+  EXPECT_EQ(b.max_response, a.max_response);
+  EXPECT_EQ(b.makespan, a.makespan);
+  ASSERT_EQ(b.categories.size(), a.categories.size());
+  for (std::size_t i = 0; i < a.categories.size(); ++i) {
+    EXPECT_EQ(b.categories[i].done, a.categories[i].done) << a.categories[i].name;
+    EXPECT_DOUBLE_EQ(b.categories[i].total_response, a.categories[i].total_response) << a.categories[i].name;
+  }
+  // The working set stays at the bound: never more than 3 finished requests held.
+  EXPECT_EQ(kept.most_finished_held, 3u);
+  EXPECT_GT(full.most_finished_held, 3u);
+  ASSERT_EQ(bounded.requests().size(), 3u);
+  ASSERT_EQ(b.rows.size(), 3u);
+  for (const ScheduleRow& row : b.rows) {
+    const ScheduleRow& same = a.rows[row.request];
+    EXPECT_EQ(std::make_tuple(row.task, row.state, row.arrival, row.start, row.finish), std::make_tuple(same.task, same.state, same.arrival, same.start, same.finish));
+  }
+  // A retired id says so; an id never given is unknown; cancelling a retired one is a no.
+  try {
+    bounded.request(0);
+    ADD_FAILURE() << "request 0 was not retired";
+  } catch (const StateError& e) {
+    EXPECT_EQ(e.kind(), StateError::Kind::RETIRED);
+  }
+  EXPECT_FALSE(bounded.cancel(0, 1e6));
+  try {
+    bounded.request(static_cast<uint32_t>(issued));
+    ADD_FAILURE() << "an id never given was found";
+  } catch (const StateError& e) {
+    EXPECT_EQ(e.kind(), StateError::Kind::UNKNOWN_REQUEST);
+  }
 }
 
 TEST(PublicExecutive, MisuseIsAStateError) {

@@ -327,5 +327,97 @@ class Journal(unittest.TestCase):
         self.assertIn(journal + ":2:2: error: malformed journal line: syntax error", r.stderr)
 
 
+def run_to_idle(server):
+    """Claims and finishes actions until there is nothing to do; returns how many ran."""
+    n = 0
+    while True:
+        status, _, a = server.call("POST", "/actions/next")
+        if status == 204:
+            return n
+        server.call("POST", f"/actions/{a['id']}/done")
+        n += 1
+
+
+class PlanTree(ServeCase):
+    def leaves_past_executed(self, plans):
+        """The primitive leaves of each part not yet done, in step order, part after part."""
+        out = []
+        for part in plans:
+            plan = part["plan"]
+            leaves = [n for n in plan["tree"]["nodes"] if n["primitive"] and n.get("step") is not None]
+            for n in leaves:
+                self.assertEqual(n["task"], plan["steps"][n["step"] - 1]["action"], "a leaf is its step's action")
+                self.assertEqual(n["children"], [])
+            out += [n["task"] for n in sorted(leaves, key=lambda n: n["step"]) if n["step"] > part["executed"]]
+        return out
+
+    def test_the_plan_has_its_decomposition_whose_leaves_are_the_steps(self):
+        self.call("POST", "/requests", {"task": "(send_water person1)"}, expect=201)
+        first = self.call("POST", "/actions/next", expect=200)[2]
+        for claimed in range(4):
+            plan = self.call("GET", "/plan", expect=200)[2]
+            self.assertTrue(plan["plans"], "a plan with steps has its decomposition")
+            self.assertEqual(self.leaves_past_executed(plan["plans"]), [s["action"] for s in plan["steps"]])
+            served = [r for part in plan["plans"] for r in part["requests"]]
+            self.assertEqual(len(served), len(set(served)), "each request is served by one part")
+            self.assertEqual({s["request"] for s in plan["steps"]}, set(served))
+            for part in plan["plans"]:
+                self.assertEqual(len(part["roots"]), len(part["requests"]))
+                nodes = part["plan"]["tree"]["nodes"]
+                for request, roots in zip(part["requests"], part["roots"]):
+                    task = self.call("GET", f"/requests/{request}", expect=200)[2]["task"]
+                    # Before anything ran, each request's root is its task (later, what was left of it).
+                    if claimed == 0:
+                        self.assertEqual([nodes[r]["task"] for r in roots], [task])
+            self.assertEqual(plan["plans"][0]["requests"][0], first["request"], "the running action's part comes first")
+            self.call("POST", f"/actions/{first['id']}/done", expect=200)
+            status, _, first = self.call("POST", "/actions/next")
+            if status == 204:
+                break
+        run_to_idle(self.server)
+        self.assertEqual(self.call("GET", "/plan", expect=200)[2], {"running": None, "steps": [], "plans": []})
+
+
+class RetiringWindow(unittest.TestCase):
+    def test_finished_requests_beyond_the_window_are_retired_and_answer_410(self):
+        d = tempdir()
+        journal = os.path.join(d, "journal")
+        s = Server(d, journal=journal, extra=["--keep-finished", "2"])
+        call = lambda *a, **kw: self.checked(s, *a, **kw)
+        try:
+            ids = [call("POST", "/requests", {"task": t}, 201)["id"] for t in ("(open_tv tv)", "(send_water person1)", "(open_tv tv)")]
+            run_to_idle(s)
+            listed = call("GET", "/requests", None, 200)
+            total = ids[-1] + 1  # the problem's own requests come first
+            self.assertEqual(len(listed["requests"]), 2, "the working set holds the 2 most recently finished")
+            self.assertEqual(listed["retired"], total - 2)
+            held = {r["id"] for r in listed["requests"]}
+            self.assertTrue(all(r["status"] == "done" for r in listed["requests"]))
+            old = min(set(range(total)) - held)
+            gone = call("GET", f"/requests/{old}", None, 410)
+            self.assertEqual((gone["id"], gone["status"]), (old, "retired"))
+            self.assertIn(f"request {old} has finished and was retired", gone["error"]["message"])
+            call("DELETE", f"/requests/{old}", None, 410)
+            self.assertIn("no request has id 99", call("GET", "/requests/99", None, 404)["error"]["message"])
+            sched = call("GET", "/schedule", None, 200)
+            self.assertEqual((sched["requests"], sched["done"], sched["retired"], len(sched["rows"])), (total, total, total - 2, 2),
+                             "the totals count the retired requests")
+            before = [call("GET", p, None, 200) for p in ("/requests", "/schedule", "/plan")]
+        finally:
+            s.kill()
+        s = Server(d, journal=journal, extra=["--keep-finished", "2"])
+        try:
+            after = [self.checked(s, "GET", p, None, 200) for p in ("/requests", "/schedule", "/plan")]
+            self.assertEqual(after, before, "the journal rebuilds the same working set, totals and plan")
+        finally:
+            s.stop()
+
+    def checked(self, server, method, path, body, expect):
+        status, headers, reply = server.call(method, path, body)
+        CONTRACT.check(method, path, status, reply, headers.get("content-type", ""))
+        self.assertEqual(status, expect, f"{method} {path}: {reply}")
+        return reply
+
+
 if __name__ == "__main__":
     unittest.main()

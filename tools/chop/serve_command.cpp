@@ -16,6 +16,7 @@ struct ServeArgs {
   serve::ServerOptions server;
   int preempt_rank = 1;
   std::string order = "table";
+  std::size_t keep_finished = 1000;
   std::vector<std::string> plugins;
   CLI::App* app = nullptr;
 };
@@ -45,6 +46,10 @@ Command serve_command() {
         ->check(CLI::IsMember({"table", "optimal"}))
         ->default_str("table");
     a->app->add_option("--preempt-rank", a->preempt_rank, "Categories with this rank or better preempt the running task (0: none)")->default_str("1");
+    a->app->add_option("--keep-finished", a->keep_finished,
+                       "Finished requests kept in the working set (GET /requests, /schedule rows); older ones are retired: "
+                       "GET /requests/{id} answers 410, the schedule's totals still count them, the journal keeps them. 0: keep all")
+        ->default_str("1000");
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->footer(
         "Routes: POST/GET /requests, GET/DELETE /requests/{id}, POST /actions/next, POST /actions/{id}/done|failed,\n"
@@ -65,6 +70,7 @@ Command serve_command() {
       options.preempt_rank = a->preempt_rank;
       options.order = a->order == "optimal" ? RequestOrder::OPTIMAL : RequestOrder::TABLE;
       options.keep_log = false;  // the server keeps recent events for /events; the journal keeps the rest
+      options.keep_finished = a->keep_finished;  // memory stays bounded however long the server runs
       return serve::run_server(ex, options, a->server);
     } catch (const Error& e) {
       print_diagnostics(ex.warnings());
