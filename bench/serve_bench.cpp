@@ -3,7 +3,7 @@
 //  2. the time from an action's done to the next action, with 50 open requests;
 //  3. 1. again while 100 /events streams are open and read;
 //  4. the server's memory (VmRSS) as 100,000 requests are submitted and run to done, at
-//     10%, 50% and 100% of them, with the number of requests the server still holds.
+//     every tenth of them, with the server's totals (requests, retired, done).
 // Every loop is bounded in count and time; only 127.0.0.1 is used.
 //   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory]
 #include <httplib.h>
@@ -118,11 +118,11 @@ void done_to_next(const Setup& s, int open, int rounds) {
               percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0));
 }
 
-// A counter of the /schedule reply: "retired": 12 -> "12".
+// A total of the /schedule reply: "retired": 12 -> "12".
 std::string schedule_field(httplib::Client& cli, const Setup& s, const std::string& field) {
   auto sched = cli.Get("/schedule", auth(s));
   if (!sched) return "?";
-  std::size_t at = sched->body.find("\"" + field + "\":");
+  std::size_t at = sched->body.rfind("\"" + field + "\":");  // the top-level one, after the categories' own
   if (at == std::string::npos) return "?";
   std::string v = sched->body.substr(at + field.size() + 3, 12);
   return v.substr(0, v.find_first_of(",}"));
@@ -175,13 +175,16 @@ void memory(const Setup& s, int memory_requests) {
   int submitted = 0;
   long actions = 0;
   auto mt = Clock::now();
-  for (int mark : {memory_requests / 10, memory_requests / 2, memory_requests}) {
+  for (int tenth = 1; tenth <= 10; ++tenth) {
+    const int mark = memory_requests / 10 * tenth;
     for (; submitted < mark; submitted += 100) {
       for (int i = 0; i < 100; ++i) cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[i % 2] + "\"}", "application/json");
       actions += drain(cli, s, 100'000);
     }
+    const long rss = rss_kib(s.pid);  // before asking for the totals, whose reply takes memory of its own
+    const double secs = ms_since(mt) / 1000;
     std::printf("after %d more requests and %ld actions run to done (%.1f s): server RSS %ld KiB; requests %s, retired %s, done %s\n", submitted,
-                actions, ms_since(mt) / 1000, rss_kib(s.pid), schedule_field(cli, s, "requests").c_str(), schedule_field(cli, s, "retired").c_str(),
+                actions, secs, rss, schedule_field(cli, s, "requests").c_str(), schedule_field(cli, s, "retired").c_str(),
                 schedule_field(cli, s, "done").c_str());
   }
 }

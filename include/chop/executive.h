@@ -260,7 +260,8 @@ public:
   // plan in the order the robot runs them: {"requests": [ids], "roots": [[node ids] per
   // request], "executed": steps of it done, "plan": {...}}, where "plan" is a plan as
   // `chop plan --format json` writes it (docs/json-format.md: steps, and the tree with
-  // "roots" and "nodes"). The leaves whose step is past "executed" are plan()'s steps.
+  // "roots" and "nodes"). The leaves whose step is past "executed" are plan()'s steps
+  // (but for those of a request cancelled meanwhile, until the next replan drops them).
   std::string plan_json() const;
   std::vector<std::string> world() const;  // the atoms that hold, in insertion order
   std::vector<Event> log() const;          // with keep_log; empty otherwise

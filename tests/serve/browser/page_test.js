@@ -70,6 +70,7 @@ async function main() {
     await page.setViewport({ width: 1400, height: 1000 });
     const external = [];
     page.on("request", r => { if (!r.url().startsWith(server.url)) external.push(r.url()); });
+    page.on("pageerror", e => console.log("page error: " + e.message));  // a script error, shown to explain a failure
     await page.goto(server.url + "/", { waitUntil: "load" });
     check(await page.$("form[action='/login']") !== null, "without the token the page asks for it");
     await page.type("input[name=token]", server.token);
