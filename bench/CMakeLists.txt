@@ -27,6 +27,12 @@ target_compile_definitions(exec_bench PRIVATE CHOP_SOURCE_DIR="${PROJECT_SOURCE_
 add_executable(api_bench api_bench.cpp)
 target_link_libraries(api_bench PRIVATE chop::chop chop_warnings)
 
+# The public executive's heap over 100,000 requests, with and without the retiring window
+# (bench/executive_memory.cpp; chop serve's RSS over the network is in serve_bench).
+add_executable(executive_memory executive_memory.cpp)
+target_link_libraries(executive_memory PRIVATE chop::chop chop_warnings)
+target_compile_definitions(executive_memory PRIVATE CHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Seeded random mornings for the executive: the generator (gen_morning writes a problem
 # and an events file) and the comparison of the policies with the clairvoyant yardstick
 # over 1,000 mornings, with the time of one optimal replan (bench/morning_bench.cpp).

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <httplib.h>
+#include <malloc.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <thread>
@@ -103,7 +105,22 @@ std::string load_or_make_token(const std::string& path) {
   return token;
 }
 
+// glibc gives each thread that allocates its own arena (up to 8 per core). The pool's
+// threads each handle a few calls and keep what they freed, so the server's RSS crept up
+// by about 100 bytes a request over 300,000 requests (bench/serve_bench.sh --only memory)
+// while the executive's heap stayed flat (bench/executive_memory). Every call goes through
+// one mutex anyway: one arena loses little and keeps the RSS flat (two still crept).
+// MALLOC_ARENA_MAX in the environment wins.
+namespace {
+void limit_malloc_arenas() {
+#ifdef M_ARENA_MAX
+  if (!std::getenv("MALLOC_ARENA_MAX")) mallopt(M_ARENA_MAX, 1);
+#endif
+}
+}  // namespace
+
 int run_server(Executive& ex, const ExecutiveOptions& exec_options, const ServerOptions& options) {
+  limit_malloc_arenas();
   // SIGINT and SIGTERM are taken by one thread that stops the server; the others never
   // see them.
   sigset_t stop_signals;
