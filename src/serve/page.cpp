@@ -155,14 +155,14 @@ function drawAxis() {
 }
 
 // One part of the plan as a nested list: the request's task, its methods, its actions
-// (struck through when done, bold while running).
-function planTree(part) {
+// (struck through when done, bold while running: the running action is the first part's).
+function planTree(part, first) {
   const nodes = part.plan.tree.nodes;
   const item = id => {
     const n = nodes[id];
     if (n.primitive) {
       const cls = n.step !== null && n.step <= part.executed ? "done"
-        : n.step === part.executed + 1 && state.plan.running ? "running" : "";
+        : first && n.step === part.executed + 1 && state.plan.running ? "running" : "";
       return `<li class="${cls}" data-step="${n.step}">${esc(n.task)}</li>`;
     }
     return `<li>${esc(n.task)} <small>${esc(n.method)}${n.branch ? " · " + esc(n.branch) : ""}</small><ul>${n.children.map(item).join("")}</ul></li>`;
@@ -188,7 +188,7 @@ function draw() {
     <td>${r.status === "waiting" || r.status === "running" ? `<button class="cancel" data-request="${r.id}">Cancel</button>` : ""}</td></tr>`).join("");
   const run = state.plan.running;
   el("running").innerHTML = run ? `Running: <b>${esc(run.action)}</b> for request ${run.request}` : "The robot is idle.";
-  el("plan").innerHTML = (state.plan.plans || []).map(planTree).join("");
+  el("plan").innerHTML = (state.plan.plans || []).map((part, k) => planTree(part, k === 0)).join("");
   drawAxis();
 }
 
