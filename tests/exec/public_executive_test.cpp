@@ -1,10 +1,12 @@
 // The public executive (chop/executive.h): the same decisions as `chop run` for the same
 // calls at the same times, positioned errors that change nothing, cancellation, action
-// ids, and the event subscription.
+// ids, the event subscription, the plan's decomposition (plan_json) and the retiring of
+// finished requests (keep_finished).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <deque>
+#include <nlohmann/json.hpp>
 #include <tuple>
 
 #include "chop/executive.h"
@@ -395,6 +397,55 @@ TEST(PublicExecutive, FinishedRequestsBeyondTheBoundAreRetiredWithTheSameDecisio
   } catch (const StateError& e) {
     EXPECT_EQ(e.kind(), StateError::Kind::UNKNOWN_REQUEST);
   }
+}
+
+// The primitive leaves of each part of plan_json() not yet done, in step order, part
+// after part; each leaf checked against its plan's step.
+std::vector<std::string> leaves_to_run(const nlohmann::json& parts) {
+  std::vector<std::string> out;
+  for (const auto& part : parts) {
+    const auto& plan = part["plan"];
+    std::vector<std::pair<int, std::string>> leaves;
+    for (const auto& n : plan["tree"]["nodes"])
+      if (n["primitive"].get<bool>() && !n["step"].is_null()) {
+        int step = n["step"].get<int>();
+        EXPECT_EQ(n["task"], plan["steps"][static_cast<std::size_t>(step - 1)]["action"]);
+        leaves.emplace_back(step, n["task"].get<std::string>());
+      }
+    std::sort(leaves.begin(), leaves.end());
+    for (const auto& [step, task] : leaves)
+      if (step > part["executed"].get<int>()) out.push_back(task);
+  }
+  return out;
+}
+
+TEST(PublicExecutive, PlanJsonHasTheDecompositionWhoseLeavesAreThePlannedSteps) {
+  Executive ex;
+  load_home(ex, true);
+  ex.start();
+  uint32_t water = ex.submit("(send_water person1)", 0.0);
+  double t = 0;
+  int actions = 0;
+  while (std::optional<Action> a = ex.next_action(t)) {
+    nlohmann::json parts = nlohmann::json::parse(ex.plan_json());
+    std::vector<std::string> steps;
+    for (const PlannedStep& s : ex.plan()) steps.push_back(s.action);
+    EXPECT_EQ(leaves_to_run(parts), steps) << "after " << actions << " actions";
+    ASSERT_FALSE(parts.empty());
+    EXPECT_EQ(parts[0]["requests"][0].get<uint32_t>(), a->request) << "the running action's part comes first";
+    if (actions == 0) {
+      // Before anything ran, the water (real-time) comes first, rooted at its task.
+      EXPECT_EQ(parts[0]["requests"], nlohmann::json::array({water}));
+      const auto& root = parts[0]["plan"]["tree"]["nodes"][parts[0]["roots"][0][0].get<std::size_t>()];
+      EXPECT_EQ(root["task"], "(send_water person1)");
+      EXPECT_EQ(root["method"], "send_water");
+    }
+    t += a->duration;
+    ex.done(a->id, t);
+    ++actions;
+  }
+  EXPECT_GT(actions, 3);
+  EXPECT_EQ(ex.plan_json(), "[]");
 }
 
 TEST(PublicExecutive, MisuseIsAStateError) {
