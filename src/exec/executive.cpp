@@ -213,6 +213,11 @@ void Executive::retire_finished() {
   std::sort(named.begin(), named.end());
   std::size_t excess = finished_.size() - options_.keep_finished;
   for (auto it = finished_.begin(); it != finished_.end() && excess > 0;) {
+    if (!requests_.find(*it)) {  // listed twice (found impossible after it had finished): gone already
+      it = finished_.erase(it);
+      --excess;
+      continue;
+    }
     if (std::binary_search(named.begin(), named.end(), *it)) {
       ++it;
       continue;

@@ -319,9 +319,10 @@ struct BusyDay {
   std::size_t most_finished_held = 0;
 };
 
-BusyDay run_busy_day(Executive& ex, std::size_t keep_finished, int rounds) {
+BusyDay run_busy_day(Executive& ex, std::size_t keep_finished, int rounds, ExecPolicy policy = ExecPolicy::PRIORITY) {
   load_home(ex, true);
   ExecutiveOptions o;
+  o.policy = policy;
   o.keep_finished = keep_finished;
   ex.start(o);
   BusyDay day;
@@ -417,6 +418,23 @@ std::vector<std::string> leaves_to_run(const nlohmann::json& parts) {
       if (step > part["executed"].get<int>()) out.push_back(task);
   }
   return out;
+}
+
+// The baselines too: JSHOP2's one task list serves many requests in one part of the plan.
+TEST(PublicExecutive, RetiringChangesNoDecisionOfTheBaselines) {
+  for (ExecPolicy policy : {ExecPolicy::ARRIVAL, ExecPolicy::JSHOP2}) {
+    SCOPED_TRACE(to_string(policy));
+    Executive all, bounded;
+    BusyDay full = run_busy_day(all, 0, 20, policy);
+    BusyDay kept = run_busy_day(bounded, 2, 20, policy);
+    EXPECT_EQ(kept.actions, full.actions);
+    expect_same_log(bounded.log(), all.log());
+    Schedule a = all.schedule(), b = bounded.schedule();
+    EXPECT_EQ(std::make_tuple(b.requests, b.done, b.impossible, b.cancelled), std::make_tuple(a.requests, a.done, a.impossible, a.cancelled));
+    EXPECT_DOUBLE_EQ(b.total_response, a.total_response);
+    EXPECT_EQ(b.retired + b.rows.size(), a.rows.size());
+    EXPECT_LE(kept.most_finished_held, 2u + 1u) << "one more while the plan still names it";
+  }
 }
 
 TEST(PublicExecutive, PlanJsonHasTheDecompositionWhoseLeavesAreThePlannedSteps) {
