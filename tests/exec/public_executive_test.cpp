@@ -1,9 +1,13 @@
 // The public executive (chop/executive.h): the same decisions as `chop run` for the same
 // calls at the same times, positioned errors that change nothing, cancellation, action
-// ids, and the event subscription.
+// ids, the event subscription, the plan's decomposition (plan_json) and the retiring of
+// finished requests (keep_finished).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
+#include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "chop/executive.h"
 #include "exec/events.h"
@@ -304,6 +308,162 @@ TEST(PublicExecutive, PlanShowsTheRemainingStepsAndTaskKindsTheirCategories) {
       EXPECT_EQ(k.arity, 1u);
     }
   EXPECT_TRUE(emergency);
+}
+
+// A busy day: every round a TV and a glass of water are asked for; every fifth glass is
+// cancelled while it waits, and every seventh round's first action fails once (the
+// executive replans). Run to idle at explicit times. Records the actions given and the
+// most finished requests held at once.
+struct BusyDay {
+  std::vector<std::string> actions;
+  std::size_t most_finished_held = 0;
+};
+
+BusyDay run_busy_day(Executive& ex, std::size_t keep_finished, int rounds, ExecPolicy policy = ExecPolicy::PRIORITY) {
+  load_home(ex, true);
+  ExecutiveOptions o;
+  o.policy = policy;
+  o.keep_finished = keep_finished;
+  ex.start(o);
+  BusyDay day;
+  auto count_held = [&] {
+    std::size_t finished = 0;
+    for (const RequestInfo& r : ex.requests()) finished += r.state == RequestState::DONE || r.state == RequestState::IMPOSSIBLE || r.state == RequestState::CANCELLED;
+    day.most_finished_held = std::max(day.most_finished_held, finished);
+  };
+  double t = 0;
+  for (int i = 0; i < rounds; ++i) {
+    ex.submit("(open_tv tv)", t);
+    uint32_t water = ex.submit("(send_water person1)", t);
+    if (i % 5 == 4) ex.cancel(water, t);
+    bool fail = i % 7 == 3;
+    while (std::optional<Action> a = ex.next_action(t)) {
+      day.actions.push_back(a->text);
+      t += a->duration;
+      if (fail) ex.failed(a->id, {}, t, "dropped it");
+      else ex.done(a->id, t);
+      fail = false;
+      count_held();
+    }
+    t += 1;
+  }
+  return day;
+}
+
+TEST(PublicExecutive, FinishedRequestsBeyondTheBoundAreRetiredWithTheSameDecisions) {
+  const int rounds = 30;
+  Executive all, bounded;
+  BusyDay full = run_busy_day(all, 0, rounds);
+  BusyDay kept = run_busy_day(bounded, 3, rounds);
+  // Retiring changes no decision: the same actions, the same log, the same totals.
+  EXPECT_EQ(kept.actions, full.actions);
+  expect_same_log(bounded.log(), all.log());
+  Schedule a = all.schedule(), b = bounded.schedule();
+  const std::size_t issued = all.requests().size();
+  EXPECT_EQ(a.retired, 0u);
+  EXPECT_EQ(b.retired, issued - 3);
+  EXPECT_EQ(b.requests, a.requests);
+  EXPECT_EQ(b.requests, issued);
+  EXPECT_EQ(std::make_tuple(b.done, b.impossible, b.cancelled, b.unfinished), std::make_tuple(a.done, a.impossible, a.cancelled, a.unfinished));
+  EXPECT_EQ(b.cancelled, static_cast<std::size_t>(rounds / 5));
+  EXPECT_DOUBLE_EQ(b.total_response, a.total_response);
+  EXPECT_DOUBLE_EQ(b.mean_response, a.mean_response);
+  EXPECT_EQ(b.max_response, a.max_response);
+  EXPECT_EQ(b.makespan, a.makespan);
+  ASSERT_EQ(b.categories.size(), a.categories.size());
+  for (std::size_t i = 0; i < a.categories.size(); ++i) {
+    EXPECT_EQ(b.categories[i].done, a.categories[i].done) << a.categories[i].name;
+    EXPECT_DOUBLE_EQ(b.categories[i].total_response, a.categories[i].total_response) << a.categories[i].name;
+  }
+  // The working set stays at the bound: never more than 3 finished requests held.
+  EXPECT_EQ(kept.most_finished_held, 3u);
+  EXPECT_GT(full.most_finished_held, 3u);
+  ASSERT_EQ(bounded.requests().size(), 3u);
+  ASSERT_EQ(b.rows.size(), 3u);
+  for (const ScheduleRow& row : b.rows) {
+    const ScheduleRow& same = a.rows[row.request];
+    EXPECT_EQ(std::make_tuple(row.task, row.state, row.arrival, row.start, row.finish), std::make_tuple(same.task, same.state, same.arrival, same.start, same.finish));
+  }
+  // A retired id says so; an id never given is unknown; cancelling a retired one is a no.
+  try {
+    bounded.request(0);
+    ADD_FAILURE() << "request 0 was not retired";
+  } catch (const StateError& e) {
+    EXPECT_EQ(e.kind(), StateError::Kind::RETIRED);
+  }
+  EXPECT_FALSE(bounded.cancel(0, 1e6));
+  try {
+    bounded.request(static_cast<uint32_t>(issued));
+    ADD_FAILURE() << "an id never given was found";
+  } catch (const StateError& e) {
+    EXPECT_EQ(e.kind(), StateError::Kind::UNKNOWN_REQUEST);
+  }
+}
+
+// The primitive leaves of each part of plan_json() not yet done, in step order, part
+// after part; each leaf checked against its plan's step.
+std::vector<std::string> leaves_to_run(const nlohmann::json& parts) {
+  std::vector<std::string> out;
+  for (const auto& part : parts) {
+    const auto& plan = part["plan"];
+    std::vector<std::pair<int, std::string>> leaves;
+    for (const auto& n : plan["tree"]["nodes"])
+      if (n["primitive"].get<bool>() && !n["step"].is_null()) {
+        int step = n["step"].get<int>();
+        EXPECT_EQ(n["task"], plan["steps"][static_cast<std::size_t>(step - 1)]["action"]);
+        leaves.emplace_back(step, n["task"].get<std::string>());
+      }
+    std::sort(leaves.begin(), leaves.end());
+    for (const auto& [step, task] : leaves)
+      if (step > part["executed"].get<int>()) out.push_back(task);
+  }
+  return out;
+}
+
+// The baselines too: JSHOP2's one task list serves many requests in one part of the plan.
+TEST(PublicExecutive, RetiringChangesNoDecisionOfTheBaselines) {
+  for (ExecPolicy policy : {ExecPolicy::ARRIVAL, ExecPolicy::JSHOP2}) {
+    SCOPED_TRACE(to_string(policy));
+    Executive all, bounded;
+    BusyDay full = run_busy_day(all, 0, 20, policy);
+    BusyDay kept = run_busy_day(bounded, 2, 20, policy);
+    EXPECT_EQ(kept.actions, full.actions);
+    expect_same_log(bounded.log(), all.log());
+    Schedule a = all.schedule(), b = bounded.schedule();
+    EXPECT_EQ(std::make_tuple(b.requests, b.done, b.impossible, b.cancelled), std::make_tuple(a.requests, a.done, a.impossible, a.cancelled));
+    EXPECT_DOUBLE_EQ(b.total_response, a.total_response);
+    EXPECT_EQ(b.retired + b.rows.size(), a.rows.size());
+    EXPECT_LE(kept.most_finished_held, 2u + 1u) << "one more while the plan still names it";
+  }
+}
+
+TEST(PublicExecutive, PlanJsonHasTheDecompositionWhoseLeavesAreThePlannedSteps) {
+  Executive ex;
+  load_home(ex, true);
+  ex.start();
+  uint32_t water = ex.submit("(send_water person1)", 0.0);
+  double t = 0;
+  int actions = 0;
+  while (std::optional<Action> a = ex.next_action(t)) {
+    nlohmann::json parts = nlohmann::json::parse(ex.plan_json());
+    std::vector<std::string> steps;
+    for (const PlannedStep& s : ex.plan()) steps.push_back(s.action);
+    EXPECT_EQ(leaves_to_run(parts), steps) << "after " << actions << " actions";
+    ASSERT_FALSE(parts.empty());
+    EXPECT_EQ(parts[0]["requests"][0].get<uint32_t>(), a->request) << "the running action's part comes first";
+    if (actions == 0) {
+      // Before anything ran, the water (real-time) comes first, rooted at its task.
+      EXPECT_EQ(parts[0]["requests"], nlohmann::json::array({water}));
+      const auto& root = parts[0]["plan"]["tree"]["nodes"][parts[0]["roots"][0][0].get<std::size_t>()];
+      EXPECT_EQ(root["task"], "(send_water person1)");
+      EXPECT_EQ(root["method"], "send_water");
+    }
+    t += a->duration;
+    ex.done(a->id, t);
+    ++actions;
+  }
+  EXPECT_GT(actions, 3);
+  EXPECT_EQ(ex.plan_json(), "[]");
 }
 
 TEST(PublicExecutive, MisuseIsAStateError) {
