@@ -1,13 +1,15 @@
-// morning_bench [--mornings N] [--first-seed S] [--deadlines PERCENT] [--replans K]
+// morning_bench [--mornings N] [--first-seed S] [--deadlines PERCENT] [--replans K] [--list-later] [--no-yardstick]
 //
 // Runs N seeded random mornings (bench/gen/morning.h) of 4 to 10 requests (4 + seed % 7)
 // under four policies, the priority executive with the table's order and with the
 // optimal order, arrival order and JSHOP2-style interleaving, and the clairvoyant
 // yardstick; prints each policy's mean and worst response per category and its mean and
-// worst ratio to the clairvoyant, per category and in total. Then times one replan with
-// the optimal order and 20 open requests, K times.
+// worst ratio to the clairvoyant, per category and in total. Then times the replans with
+// the optimal order and 20 open requests while the robot works (K arrivals on each of 10
+// mornings), with and without the plans remembered between replans.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "lang/printer.h"
 #include "morning_support.h"
 
 namespace {
@@ -79,66 +82,133 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+bool flag(int argc, char** argv, const char* name) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], name) == 0) return true;
+  return false;
+}
+
+// Where the robot stands when a request arrives: the first action boundary at or after
+// its arrival, and the world then (sorted), in a run with record_worlds.
+struct ArrivalState {
+  double boundary = -1;
+  std::vector<lang::TermId> world;
+};
+
+ArrivalState state_at(const exec::SimResult& r, double arrival) {
+  for (const auto& a : r.actions)
+    if (a.start >= arrival - 1e-9) {
+      ArrivalState s{a.start, a.world_before};
+      std::sort(s.world.begin(), s.world.end());
+      return s;
+    }
+  return {};
+}
+
+// Why an emergency finished later under optimal than under table: the robot stood
+// elsewhere (or was busy longer) when it arrived, or, from the same state, the
+// executive decided differently afterwards.
+const char* later_cause(const exec::SimResult& table, const exec::SimResult& optimal, double arrival) {
+  ArrivalState a = state_at(table, arrival), b = state_at(optimal, arrival);
+  if (a.world == b.world && std::abs(a.boundary - b.boundary) < 1e-9) return "same state at arrival: decided differently after it";
+  if (std::abs(a.boundary - b.boundary) >= 1e-9) return "busy longer when it arrived (next action boundary later)";
+  return "robot elsewhere when it arrived (other world)";
+}
+
 long arg(int argc, char** argv, const char* name, long fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], name) == 0) return std::strtol(argv[i + 1], nullptr, 10);
   return fallback;
 }
 
-void replan_timing(long repeats) {
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+struct ReplanTimes {
+  std::vector<double> cpu_ms;  // processor time of each replan with 20 open requests
+  uint64_t planned = 0, replans = 0, exact = 0, heuristic = 0;
+};
+
+// The robot at work with 20 open requests: 20 arrive at 0; each time one is done the
+// next arrives (a replan at a request's end, where the plans made before start), and
+// every third action fails with nothing changed (a replan in the middle of a request,
+// from a state no plan has started in). Each replan with 20 open requests is timed
+// (processor time of the next_action() call that made it).
+ReplanTimes replans_at_work(std::uint64_t seed, long count, bool remember) {
   chop_bench::MorningOptions o;
-  o.requests = 20;
+  o.requests = 20 + static_cast<int>(count);
   o.failures = 0;
-  chop_bench::LoadedMorning m(chop_bench::random_morning(4242, o));
+  chop_bench::LoadedMorning m(chop_bench::random_morning(seed, o));
   exec::ExecutiveOptions eo;
   eo.order = exec::Order::OPTIMAL;
+  eo.remember_plans = remember;
   eo.log = false;
   eo.duration = [&](lang::TermId a, double cost) { return exec::action_duration(*m.model.terms, &m.durations, a, cost); };
   exec::Executive ex(m.model, m.functions, &m.table, m.part().atoms, eo);
-  std::size_t open = 0;
-  for (lang::TermId t : m.tasks) {
-    ex.submit(t, 0);
-    ++open;
-  }
+  std::vector<const exec::Event*> later;  // requests (with the world change before each) in order
+  for (lang::TermId t : m.tasks) ex.submit(t, 0);
   for (const auto& e : m.events.events) {
-    if (e.kind == exec::EventKind::CHANGE) ex.change_world(e.change, 0);
-    if (e.kind != exec::EventKind::REQUEST || open == 20) continue;
-    ex.submit(e.task, 0);
-    ++open;
+    if (e.kind == exec::EventKind::FAIL) continue;
+    if (ex.requests().size() < 20) {
+      if (e.kind == exec::EventKind::CHANGE) ex.change_world(e.change, 0);
+      else ex.submit(e.task, 0, e.deadline);
+    } else {
+      later.push_back(&e);
+    }
   }
-  exec::WorldChange toggle;
-  toggle.add.push_back(m.model.terms->symbol(m.model.terms->symbols().intern("nothing-happened")));
-  double cpu = 0;
-  for (long k = 0; k < repeats; ++k) {
-    ex.change_world(toggle, 0);  // something changed: the next boundary replans
+  ReplanTimes out;
+  double t = 0;
+  std::size_t next = 0;
+  for (long actions = 0; actions < 4 * count; ++actions) {
+    std::size_t open = 0;
+    for (const auto& q : ex.requests()) open += q.status == exec::RequestStatus::WAITING || q.status == exec::RequestStatus::RUNNING;
+    uint64_t before = ex.stats().replans, planned = ex.stats().planner_calls;
     double c0 = cpu_seconds();
-    auto a = ex.next_action(0);
-    cpu += cpu_seconds() - c0;
+    auto a = ex.next_action(t);
+    double c = cpu_seconds() - c0;
+    if (ex.stats().replans > before && open == 20) {
+      out.cpu_ms.push_back(1e3 * c);
+      out.planned += ex.stats().planner_calls - planned;
+    }
     if (!a) break;
-    ex.action_failed({}, 0);  // stay at this boundary
+    t += exec::action_duration(*m.model.terms, &m.durations, a->action, a->cost);
+    if (actions % 3 == 2) ex.action_failed({}, t);
+    else ex.action_done(t);
+    std::size_t now_open = 0;
+    for (const auto& q : ex.requests()) now_open += q.status == exec::RequestStatus::WAITING || q.status == exec::RequestStatus::RUNNING;
+    if (now_open < 20) {  // the next request (and the change that comes with it)
+      while (next < later.size() && later[next]->kind == exec::EventKind::CHANGE) ex.change_world(later[next++]->change, t);
+      if (next < later.size()) ex.submit(later[next++]->task, t);
+    }
   }
-  const auto& s = ex.stats();
-  std::printf("\nreplan with the optimal order and %zu open requests (%s): %llu replans, mean %.3f ms, max %.3f ms; %llu exact, %llu heuristic\n",
-              open, "the first keeps the robot, the other 19 are ordered", static_cast<unsigned long long>(s.replans),
-              1e3 * s.replan_seconds / static_cast<double>(std::max<uint64_t>(1, s.replans)), 1e3 * s.max_replan_seconds,
-              static_cast<unsigned long long>(s.optimal_exact), static_cast<unsigned long long>(s.optimal_heuristic));
-  std::printf("  %.0f tasks planned a replan; processor time %.3f ms a replan (the wall-clock figures include waiting for a shared core)\n",
-              static_cast<double>(s.planner_calls) / static_cast<double>(std::max<uint64_t>(1, s.replans)),
-              1e3 * cpu / static_cast<double>(std::max<uint64_t>(1, s.replans)));
-  // The same with every category left to the heuristic.
-  eo.optimal_exact_max = 0;
-  exec::Executive hx(m.model, m.functions, &m.table, m.part().atoms, eo);
-  for (uint32_t i = 0; i < ex.requests().size(); ++i) hx.submit(ex.requests()[i].task, 0);
-  for (long k = 0; k < repeats; ++k) {
-    hx.change_world(toggle, 0);
-    auto a = hx.next_action(0);
-    if (!a) break;
-    hx.action_failed({}, 0);
+  out.replans = out.cpu_ms.size();
+  out.exact = ex.stats().optimal_exact;
+  out.heuristic = ex.stats().optimal_heuristic;
+  return out;
+}
+
+void replan_timing(long count) {
+  std::printf("\nreplan with the optimal order and 20 open requests (processor time; seeds 1..10, a request arriving as one is done, every third action failing):\n");
+  for (bool remember : {false, true}) {
+    ReplanTimes all;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      ReplanTimes r = replans_at_work(seed, count, remember);
+      all.cpu_ms.insert(all.cpu_ms.end(), r.cpu_ms.begin(), r.cpu_ms.end());
+      all.planned += r.planned;
+      all.exact += r.exact;
+      all.heuristic += r.heuristic;
+    }
+    double mean = 0;
+    for (double x : all.cpu_ms) mean += x / static_cast<double>(std::max<std::size_t>(1, all.cpu_ms.size()));
+    std::printf("  %-48s %4zu replans: median %.3f ms, p99 %.3f ms, mean %.3f ms, max %.3f ms; %.1f requests planned a replan\n",
+                remember ? "plans remembered from replan to replan:" : "nothing remembered between replans:", all.cpu_ms.size(),
+                percentile(all.cpu_ms, 0.5), percentile(all.cpu_ms, 0.99), mean, percentile(all.cpu_ms, 1.0),
+                static_cast<double>(all.planned) / static_cast<double>(std::max<std::size_t>(1, all.cpu_ms.size())));
   }
-  const auto& h = hx.stats();
-  std::printf("  the heuristic only (best insertion + pairwise swaps): mean %.3f ms, max %.3f ms; %.0f tasks planned a replan\n",
-              1e3 * h.replan_seconds / static_cast<double>(std::max<uint64_t>(1, h.replans)), 1e3 * h.max_replan_seconds,
-              static_cast<double>(h.planner_calls) / static_cast<double>(std::max<uint64_t>(1, h.replans)));
 }
 
 }  // namespace
@@ -148,6 +218,11 @@ int main(int argc, char** argv) {
   const long first = arg(argc, argv, "--first-seed", 1);
   const long deadlines = arg(argc, argv, "--deadlines", 0);
   const long replans = arg(argc, argv, "--replans", 200);
+  // --list-later: print each emergency that finishes later under optimal, and why;
+  // --no-yardstick: skip the clairvoyant search (its ratios then read against table).
+  const bool list_later = flag(argc, argv, "--list-later");
+  const bool yardstick = !flag(argc, argv, "--no-yardstick");
+  std::map<std::string, std::size_t> causes;
   std::vector<PolicyFigures> pol(4);
   pol[0].name = "table";
   pol[1].name = "optimal";
@@ -158,19 +233,26 @@ int main(int argc, char** argv) {
   std::size_t exact = 0, emergency_later = 0, emergency_requests_later = 0, emergency_requests = 0;
   std::size_t deadline_requests = 0, met_table = 0, met_optimal = 0;
   double lateness_table = 0, lateness_optimal = 0;
-  Figures clair_seconds, clair_runs;
+  Figures clair_seconds, clair_runs, clair_nodes;
   auto start = std::chrono::steady_clock::now();
   for (long s = first; s < first + mornings; ++s) {
     chop_bench::MorningOptions o;
     o.requests = 4 + static_cast<int>(s % 7);
     o.deadline_percent = static_cast<unsigned>(deadlines);
     chop_bench::LoadedMorning m(chop_bench::random_morning(static_cast<std::uint64_t>(s), o));
-    std::vector<exec::SimResult> runs{m.run(exec::Policy::PRIORITY), m.run(exec::Policy::PRIORITY, exec::Order::OPTIMAL),
-                                      m.run(exec::Policy::ARRIVAL), m.run(exec::Policy::JSHOP2)};
-    exec::Clairvoyant y = m.clairvoyant();
+    auto run = [&](exec::Policy p, exec::Order order) {
+      exec::SimOptions so = m.options(p, order);
+      so.record_worlds = list_later;
+      return exec::simulate(m.model, m.functions, &m.table, m.part().atoms, m.tasks, m.events.events, so);
+    };
+    std::vector<exec::SimResult> runs{run(exec::Policy::PRIORITY, exec::Order::TABLE), run(exec::Policy::PRIORITY, exec::Order::OPTIMAL),
+                                      run(exec::Policy::ARRIVAL, exec::Order::TABLE), run(exec::Policy::JSHOP2, exec::Order::TABLE)};
+    exec::Clairvoyant y = yardstick ? m.clairvoyant() : exec::Clairvoyant{};
+    if (!yardstick) y.figures = exec::run_figures(runs[0]);
     exact += y.exact ? 1 : 0;
     clair_seconds.add(y.seconds);
     clair_runs.add(static_cast<double>(y.runs));
+    clair_nodes.add(static_cast<double>(y.nodes));
     for (std::size_t i = 0; i < runs.size(); ++i) add_run(pol[i], runs[i], y);
     add_run(clair, y.run, y);
     if (category_total(runs[1], "emergency") > category_total(runs[0], "emergency") + 1e-9) ++emergency_later;
@@ -179,7 +261,14 @@ int main(int argc, char** argv) {
       const auto& b = runs[1].schedule.entries[k];
       if (a.category != "emergency") continue;
       ++emergency_requests;
-      if (b.finish > a.finish + 1e-9) ++emergency_requests_later;
+      if (b.finish > a.finish + 1e-9) {
+        ++emergency_requests_later;
+        const char* cause = later_cause(runs[0], runs[1], a.arrival);
+        ++causes[cause];
+        if (list_later)
+          std::printf("seed %ld: request %u %s (arrives %g) finishes %g under table, %g under optimal: %s\n", s, a.request,
+                      lang::term_text(*m.model.terms, a.task).c_str(), a.arrival, a.finish, b.finish, cause);
+      }
     }
     deadline_requests += runs[0].schedule.totals.deadlines;
     met_table += runs[0].schedule.totals.met;
@@ -190,9 +279,10 @@ int main(int argc, char** argv) {
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%ld seeded mornings (seeds %ld..%ld, 4 to 10 requests, durations from bench/domains/morning.durations), %.1f s\n", mornings, first,
               first + mornings - 1, secs);
-  std::printf("clairvoyant: exact on %zu mornings, a lower bound on %ld; %.1f schedules simulated a morning on average (worst %.0f), %.1f ms "
-              "a morning (worst %.0f ms)\n\n",
-              exact, mornings - static_cast<long>(exact), clair_runs.mean(), clair_runs.worst, 1e3 * clair_seconds.mean(), 1e3 * clair_seconds.worst);
+  std::printf("clairvoyant: exact on %zu mornings, a lower bound on %ld; %.1f schedules simulated a morning on average (worst %.0f), %.0f planner "
+              "nodes (worst %.0f), %.1f ms a morning (worst %.0f ms)\n\n",
+              exact, mornings - static_cast<long>(exact), clair_runs.mean(), clair_runs.worst, clair_nodes.mean(), clair_nodes.worst,
+              1e3 * clair_seconds.mean(), 1e3 * clair_seconds.worst);
   std::printf("response per request (minutes), mean / worst:\n  %-12s", "policy");
   for (const auto& c : kCategories) std::printf("%20s", c.c_str());
   std::printf("%12s\n", "impossible");
@@ -222,9 +312,10 @@ int main(int argc, char** argv) {
   }
   std::printf("\nemergencies under optimal vs table: emergency total later on %zu of %ld mornings; %zu of %zu emergency requests finish later\n",
               emergency_later, mornings, emergency_requests_later, emergency_requests);
+  for (const auto& [cause, n] : causes) std::printf("  %zu: %s\n", n, cause.c_str());
   if (deadline_requests)
     std::printf("deadlines: %zu requests with one; met %zu (table) vs %zu (optimal); lateness total %.1f (table) vs %.1f (optimal)\n", deadline_requests,
                 met_table, met_optimal, lateness_table, lateness_optimal);
-  replan_timing(replans);
+  if (replans > 0) replan_timing(replans);
   return 0;
 }

@@ -67,7 +67,7 @@ public:
 
   // Every schedule whose choices start with `prefix`, depth first.
   void explore(const std::vector<uint32_t>& prefix) {
-    if (runs_ >= limit_) {
+    if (runs_ >= limit_ || (options_.node_budget && nodes_ >= options_.node_budget)) {
       complete_ = false;
       return;
     }
@@ -85,6 +85,7 @@ public:
     };
     SimResult r = simulate(model_, functions_, table_, world_, tasks_, events_, so);
     ++runs_;
+    nodes_ += r.stats.nodes;
     note_robot_time(r);
     Score s = score_of(r);
     if (s < best_score_) {
@@ -109,6 +110,7 @@ public:
   void set_limit(uint64_t runs) { limit_ = runs; }
   bool complete() const { return complete_; }
   uint64_t runs() const { return runs_; }
+  uint64_t nodes() const { return nodes_; }
   uint64_t pruned() const { return pruned_; }
   const std::vector<uint32_t>& best_choices() const { return best_choices_; }
   // request -> the least robot time it took in a schedule where it was done
@@ -134,7 +136,7 @@ private:
   const std::vector<Event>& events_;
   const ClairvoyantOptions& options_;
   SimOptions sim_;
-  uint64_t limit_ = 0, runs_ = 0, pruned_ = 0;
+  uint64_t limit_ = 0, runs_ = 0, pruned_ = 0, nodes_ = 0;
   bool complete_ = true;
   Score best_score_;
   std::vector<uint32_t> best_choices_;
@@ -212,6 +214,7 @@ Clairvoyant clairvoyant(const lang::Model& model, const logic::FunctionTable& fu
   Clairvoyant out;
   out.runs = search.runs();
   out.pruned = search.pruned();
+  out.nodes = search.nodes();
   out.choices = search.best_choices();
   out.run = replay_choices(model, functions, table, initial_world, initial_tasks, events, options.sim, out.choices);
   out.exact = search.complete();
@@ -221,7 +224,9 @@ Clairvoyant clairvoyant(const lang::Model& model, const logic::FunctionTable& fu
     out.figures = run_figures(out.run);
   } else {
     out.method = std::string("lower bound: ") +
-                 (small ? "the search stopped at " + plural(options.max_runs, "schedule", "schedules")
+                 (small ? (options.node_budget && search.nodes() >= options.node_budget
+                               ? "the search stopped at its budget of " + std::to_string(options.node_budget) + " planner nodes"
+                               : "the search stopped at " + plural(options.max_runs, "schedule", "schedules"))
                         : "more than " + std::to_string(options.exact_max_requests) + " requests") +
                  ", so the figures are the preemptive relaxation (shortest remaining robot time first), each request at the least "
                  "robot time it took in the " + tried + "; the schedule shown is the best of those";

@@ -14,7 +14,7 @@
 // choices ends), then every other choice at each later moment is tried unless a bound
 // on that moment (responses so far, and every open request waiting at least until then)
 // shows it cannot beat the best. For up to `exact_max_requests` requests the search runs
-// to the end (or to `max_runs`, then it is not exact); beyond, only `bound_runs`
+// to the end (or to `max_runs` or `node_budget`, then it is not exact); beyond, only `bound_runs`
 // schedules are tried and the yardstick is a lower bound: the preemptive relaxation
 // (shortest remaining time first, from the arrivals) with each request taking the least
 // robot time it took in any schedule tried.
@@ -32,6 +32,9 @@ struct ClairvoyantOptions {
   SimOptions sim;                       // policy and order are set by the yardstick
   std::size_t exact_max_requests = 10;  // search to the end up to this many requests
   uint64_t max_runs = 20'000;           // schedules simulated before the search gives up its proof
+  // Planner search nodes, summed over every schedule simulated, before the search gives
+  // up its proof (0: none). A count, not a clock: the same events give the same yardstick.
+  uint64_t node_budget = 500'000;
   uint64_t bound_runs = 50;             // beyond exact_max_requests: schedules tried
 };
 
@@ -49,6 +52,7 @@ struct Clairvoyant {
   std::vector<uint32_t> choices;  // the request taken at each moment of choice, in order
   std::vector<YardstickFigure> figures;  // the total first, then each category by rank
   uint64_t runs = 0, pruned = 0;
+  uint64_t nodes = 0;  // planner search nodes over every schedule simulated
   double seconds = 0.0;
 };
 

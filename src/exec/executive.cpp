@@ -4,6 +4,7 @@
 #include <chrono>
 #include <climits>
 #include <cstdio>
+#include <numeric>
 #include <stdexcept>
 
 #include "lang/printer.h"
@@ -375,8 +376,26 @@ bool Executive::plan_alone(uint32_t r, World& projected, std::string& why) {
   };
   std::optional<search::Plan> plan;
   std::string search_why;
-  if (!q.work.empty()) plan = plan_tasks(projected.atoms(), tree_of(q.work), search_why);
-  if (!plan && !(q.work.size() == 1 && q.work[0] == q.task)) {
+  const bool partial = !(q.work.size() == 1 && q.work[0] == q.task);
+  // OPTIMAL: the ordering has planned most requests from the states they start in; the
+  // key is theirs (see order_optimally()).
+  uint32_t memo_state = 0, memo_work = 0;
+  const bool memo = options_.policy == Policy::PRIORITY && options_.order == Order::OPTIMAL && !q.work.empty();
+  if (memo) {
+    lang::TaskTree alone = list_tree(true), whole = list_tree(true);
+    alone.children.push_back(tree_of(q.work));
+    whole.children.push_back(atom_tree(ts, q.task, false));
+    memo_state = memo_.state_id(projected.atoms());
+    memo_work = memo_.work_id(alone, partial ? &whole.children.front() : nullptr);
+    if (const priority::TimerMemo::Run* run = memo_.find(memo_state, memo_work); run && run->ok) {
+      plan = run->plan;
+      if (run->fell_back) q.work = {q.task};
+      ++memo_.hits;
+    }
+  }
+  bool planned_here = !plan;
+  if (!plan && !q.work.empty()) plan = plan_tasks(projected.atoms(), tree_of(q.work), search_why);
+  if (!plan && partial) {
     plan = plan_tasks(projected.atoms(), tree_of({q.task}), search_why);
     if (plan) q.work = {q.task};
   }
@@ -389,9 +408,20 @@ bool Executive::plan_alone(uint32_t r, World& projected, std::string& why) {
   s.roots = {plan->tree.roots};
   s.last_step = {static_cast<int>(plan->steps.size()) - 1};
   s.step_request.assign(plan->steps.size(), r);
+  double length = 0;
   for (const auto& step : plan->steps) {
     std::optional<ActionEffects> fx = action_effects(model_, functions_, projected.atoms(), step.action, nullptr);
     if (fx) projected.apply(fx->changes);
+    length += duration_of(step.action, step.cost);
+  }
+  if (memo && planned_here) {
+    priority::TimerMemo::Run run;
+    run.ok = true;
+    run.fell_back = q.work.size() == 1 && q.work[0] == q.task && partial;
+    run.duration = length;
+    run.next = memo_.state_id(projected.atoms());
+    run.plan = *plan;
+    memo_.runs.emplace((static_cast<uint64_t>(memo_state) << 24) | memo_work, std::move(run));
   }
   s.plan = std::move(*plan);
   agenda_.push_back(std::move(s));
@@ -459,6 +489,10 @@ bool Executive::plan_together(const std::vector<uint32_t>& order, double) {
 void Executive::replan(double time) {
   auto t0 = std::chrono::steady_clock::now();
   ++stats_.replans;
+  // The plans remembered for the optimal order: kept across replans, but bounded (a
+  // count, so that the decisions stay the same under any load).
+  if (!options_.remember_plans || memo_.runs.size() > kMemoRuns || memo_.states.size() > kMemoRuns || memo_.works.size() > kMemoRuns)
+    memo_.clear();
   for (uint32_t r : open_) requests_[r].work = remaining_work(r);
   agenda_.clear();
   std::vector<uint32_t> order = open_;
@@ -563,6 +597,7 @@ std::string Executive::order_optimally(std::vector<uint32_t>& order, std::size_t
   // The rest as requested tasks, each its remaining work, timed from there.
   std::size_t n = order.size() - fixed;
   std::vector<lang::TaskTree> trees(n, list_tree(true));
+  std::vector<lang::TaskTree> whole(n);  // a preempted request's whole task, as plan_alone() falls back to it
   std::vector<priority::RequestedTask> tasks(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Request& q = requests_[order[fixed + k]];
@@ -570,6 +605,10 @@ std::string Executive::order_optimally(std::vector<uint32_t>& order, std::size_t
     priority::RequestedTask& t = tasks[k];
     t.request_index = static_cast<uint32_t>(k);
     t.tree = &trees[k];
+    if (!q.work.empty() && !(q.work.size() == 1 && q.work[0] == q.task)) {
+      whole[k] = atom_tree(ts, q.task, false);
+      t.fallback = &whole[k];
+    }
     t.task = q.task;
     t.label = text(q.task);
     t.listed = q.rank > 0;
@@ -578,13 +617,17 @@ std::string Executive::order_optimally(std::vector<uint32_t>& order, std::size_t
     t.time = q.table_time;
     t.atoms = static_cast<uint32_t>(trees[k].children.size());
     if (q.deadline >= 0) t.due = q.deadline - start;
+    // An emergency is never served later than the table order would serve it.
+    t.keep_reference_finish = q.preempts;
   }
   priority::OrderOptions oo;
   oo.task_search = options_.limits;
   oo.exact_max_tasks = options_.optimal_exact_max;
   oo.node_limit = options_.optimal_node_limit;
-  oo.time_limit_seconds = options_.optimal_time_limit;
+  oo.reference.resize(n);  // the table order: `order` came sorted by it
+  std::iota(oo.reference.begin(), oo.reference.end(), 0u);
   oo.duration = [this](TermId a, double cost) { return duration_of(a, cost); };
+  oo.memo = &memo_;
   lang::ProblemPart part;
   part.atoms = projected.atoms();
   priority::OptimalOrder best = priority::optimal_order(planner_, part, tasks, oo);
@@ -592,13 +635,15 @@ std::string Executive::order_optimally(std::vector<uint32_t>& order, std::size_t
   stats_.nodes += best.stats.search.nodes;
   bool exact = best.method == "branch and bound";
   ++(exact ? stats_.optimal_exact : stats_.optimal_heuristic);
+  // Without the table order's times there is nothing to hold the emergencies to.
+  if (!best.reference.feasible) return "optimal order: the table order does not plan alone request by request, table order kept";
   if (!best.best.feasible) return "optimal order: no order of the open requests plans, table order kept";
   std::vector<uint32_t> tail;
   for (uint32_t k : best.best.order) tail.push_back(order[fixed + k]);
   std::copy(tail.begin(), tail.end(), order.begin() + static_cast<std::ptrdiff_t>(fixed));
   std::string how = "optimal order by " + best.method;
   if (best.proven_optimal) how += ", proven";
-  else if (exact) how += ", stopped at its node or time limit: best found";
+  else if (exact) how += ", stopped at its node limit: best found";
   else how += " (a category has more than " + std::to_string(options_.optimal_exact_max) + " open requests): not proven";
   return how;
 }

@@ -9,7 +9,9 @@
 //    shorter execution time (from the priority table), then arrival; OPTIMAL, least
 //    total lateness past the deadlines, then least total waiting, each request timed by
 //    planning its remaining work alone from the state the ones before it leave (travel
-//    included), as `chop plan --order optimal` does. The running request keeps the robot until it is done,
+//    included), as `chop plan --order optimal` does; in a preempting category only among
+//    the orders where, projected, no request finishes later than in the TABLE order
+//    (an emergency is never served later for the others' sake). The running request keeps the robot until it is done,
 //    except that a request of a preempting category (rank <= preempt_rank, the
 //    emergencies) takes it at the next action boundary; the preempted request is
 //    resumed later, replanned from the world it is then in.
@@ -36,6 +38,7 @@
 #include "exec/world.h"
 #include "lang/model.h"
 #include "logic/functions.h"
+#include "priority/optimal_order.h"
 #include "priority/table.h"
 #include "search/plan.h"
 #include "search/planner.h"
@@ -102,12 +105,14 @@ struct ExecutiveOptions {
   Order order = Order::TABLE;     // PRIORITY: the order inside each category
   // OPTIMAL: every category with at most this many open requests is ordered exactly by
   // branch and bound (at most `optimal_node_limit` nodes, then the best found); a larger
-  // one makes the replan use best insertion and pairwise swaps. The log says which.
+  // one makes the replan use best insertion and pairwise swaps. The log says which. Both
+  // limits are counts, never a clock: the same events give the same decisions on any
+  // machine under any load.
   std::size_t optimal_exact_max = 8;
   uint64_t optimal_node_limit = 20'000;
-  // OPTIMAL: the ordering's time budget in seconds (0: none); past it, the best order
-  // found so far (the log says it is not proven).
-  double optimal_time_limit = 0.003;
+  // OPTIMAL: remember each request's plan from each state from one replan to the next
+  // (off: plan everything again at every replan, as a baseline for bench/morning_bench).
+  bool remember_plans = true;
   int preempt_rank = 1;           // categories with rank <= this preempt (0: none do)
   bool log = true;                // keep the log (off for long runs)
   bool replan_every_action = false;  // replan at every boundary, not only after a change
@@ -260,6 +265,10 @@ private:
   bool dirty_ = true;
   std::vector<LogEntry> log_;
   Stats stats_;
+  // OPTIMAL: every request planned alone from a state, kept from replan to replan (the
+  // state a request leaves is where the next one starts once it has run as planned).
+  priority::TimerMemo memo_;
+  static constexpr std::size_t kMemoRuns = 20'000;  // more remembered: start again
 };
 
 }  // namespace chop::exec

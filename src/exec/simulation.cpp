@@ -50,7 +50,6 @@ SimResult simulate(const lang::Model& model, const logic::FunctionTable& functio
   eo.order = options.order;
   eo.optimal_exact_max = options.optimal_exact_max;
   eo.optimal_node_limit = options.optimal_node_limit;
-  eo.optimal_time_limit = options.optimal_time_limit;
   eo.choose = options.choose;
   eo.preempt_rank = options.preempt_rank;
   eo.log = options.log;

@@ -18,7 +18,6 @@ struct SimOptions {
   Order order = Order::TABLE;             // PRIORITY: the order inside each category
   std::size_t optimal_exact_max = 8;      // see ExecutiveOptions
   uint64_t optimal_node_limit = 20'000;
-  double optimal_time_limit = 0.003;
   decltype(ExecutiveOptions::choose) choose;  // see ExecutiveOptions; the clairvoyant's hook
   int preempt_rank = 1;
   const Durations* durations = nullptr;  // may be null: every action lasts its cost

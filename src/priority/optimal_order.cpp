@@ -83,50 +83,121 @@ std::vector<std::vector<uint32_t>> category_groups(const std::vector<RequestedTa
 
 // ---------------------------------------------------------------- TaskTimer
 
-std::size_t TaskTimer::VecHash::operator()(const std::vector<lang::TermId>& v) const {
+std::size_t TimerMemo::VecHash::operator()(const std::vector<uint32_t>& v) const {
   uint64_t h = 1469598103934665603ull;
-  for (lang::TermId x : v) h = (h ^ x) * 1099511628211ull;
+  for (uint32_t x : v) h = (h ^ x) * 1099511628211ull;
   return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
-TaskTimer::TaskTimer(search::Planner& planner, const std::vector<RequestedTask>& tasks, const search::SearchLimits& limits,
-                     Duration duration)
-    : planner_(planner), tasks_(tasks), limits_(limits), duration_(std::move(duration)), cheapest_(tasks.size(), -1.0) {
-  limits_.max_plans = 1;
-  limits_.keep_final_states = true;
-  for (uint32_t i = 0; i < tasks.size(); ++i) alone_.push_back(ordered_task_list(tasks, {i}));
-}
-
-uint32_t TaskTimer::state_id(const std::vector<lang::TermId>& atoms) {
+uint32_t TimerMemo::state_id(const std::vector<lang::TermId>& atoms) {
   std::vector<lang::TermId> key = atoms;
   std::sort(key.begin(), key.end());
-  auto [it, added] = ids_.try_emplace(std::move(key), static_cast<uint32_t>(states_.size()));
-  if (added) states_.push_back(atoms);
+  auto [it, added] = ids.try_emplace(std::move(key), static_cast<uint32_t>(states.size()));
+  if (added) states.push_back(atoms);
   return it->second;
 }
 
-const TaskTimer::Run& TaskTimer::run(uint32_t task, uint32_t state) {
-  uint64_t key = (static_cast<uint64_t>(state) << 16) | task;
-  auto it = runs_.find(key);
-  if (it != runs_.end()) return it->second;
-  search::SearchResult r = planner_.plan_part(states_[state], alone_[task], limits_);
-  ++stats_.task_plans;
-  add_search_stats(stats_.search, r.stats);
-  Run run;
-  if (!r.plans.empty()) {
-    run.ok = true;
-    run.duration = r.plans.front().cost;
-    if (duration_) {
-      run.duration = 0;
-      for (const search::PlanStep& step : r.plans.front().steps) run.duration += duration_(step.action, step.cost);
-    }
-    std::vector<lang::TermId> next = std::move(r.final_states.front());
-    run.next = state_id(next);
-    if (cheapest_[task] < 0 || run.duration < cheapest_[task]) cheapest_[task] = run.duration;
-  } else if (r.status != search::SearchStatus::COMPLETE) {
-    limited_ = true;
+namespace {
+
+// A task list's content as numbers: atoms by term and mark, lists by kind and size.
+void tree_key(const lang::TaskTree& t, std::vector<uint32_t>& out) {
+  if (t.is_atom) {
+    out.push_back(t.immediate ? 1u : 0u);
+    out.push_back(t.task);
+    return;
   }
-  return runs_.emplace(key, run).first->second;
+  out.push_back(t.ordered ? 2u : 3u);
+  out.push_back(static_cast<uint32_t>(t.children.size()));
+  for (const auto& c : t.children) tree_key(c, out);
+  for (const auto& p : t.predecessors) {
+    out.push_back(static_cast<uint32_t>(p.size()));
+    out.insert(out.end(), p.begin(), p.end());
+  }
+}
+
+}  // namespace
+
+uint32_t TimerMemo::work_id(const lang::TaskTree& tree, const lang::TaskTree* fallback) {
+  std::vector<uint32_t> key;
+  tree_key(tree, key);
+  if (fallback) {
+    key.push_back(4u);
+    tree_key(*fallback, key);
+  }
+  return works.try_emplace(std::move(key), static_cast<uint32_t>(works.size())).first->second;
+}
+
+const TimerMemo::Run* TimerMemo::find(uint32_t state, uint32_t work) const {
+  auto it = runs.find((static_cast<uint64_t>(state) << 24) | work);
+  return it == runs.end() ? nullptr : &it->second;
+}
+
+void TimerMemo::clear() {
+  states.clear();
+  ids.clear();
+  works.clear();
+  runs.clear();
+}
+
+TaskTimer::TaskTimer(search::Planner& planner, const std::vector<RequestedTask>& tasks, const search::SearchLimits& limits,
+                     Duration duration, TimerMemo* memo)
+    : planner_(planner),
+      tasks_(tasks),
+      limits_(limits),
+      duration_(std::move(duration)),
+      memo_(memo ? *memo : own_memo_),
+      cheapest_(tasks.size(), -1.0) {
+  limits_.max_plans = 1;
+  limits_.keep_final_states = true;
+  for (uint32_t i = 0; i < tasks.size(); ++i) {
+    alone_.push_back(ordered_task_list(tasks, {i}));
+    fallback_.emplace_back();
+    if (tasks[i].fallback) {
+      fallback_.back().ordered = true;
+      fallback_.back().children.push_back(*tasks[i].fallback);
+      fallback_.back().children.back().immediate = false;
+    }
+    work_.push_back(memo_.work_id(alone_.back(), tasks[i].fallback ? &fallback_.back() : nullptr));
+  }
+}
+
+uint32_t TaskTimer::state_id(const std::vector<lang::TermId>& atoms) { return memo_.state_id(atoms); }
+
+const TaskTimer::Run& TaskTimer::run(uint32_t task, uint32_t state) {
+  uint64_t key = (static_cast<uint64_t>(state) << 24) | work_[task];
+  auto it = memo_.runs.find(key);
+  if (it != memo_.runs.end()) {
+    ++memo_.hits;
+  } else {
+    Run run;
+    bool limited = false;
+    auto attempt = [&](const lang::TaskTree& list) {
+      search::SearchResult r = planner_.plan_part(memo_.states[state], list, limits_);
+      ++stats_.task_plans;
+      ++memo_.plans;
+      add_search_stats(stats_.search, r.stats);
+      if (r.plans.empty()) {
+        limited = limited || r.status != search::SearchStatus::COMPLETE;
+        return false;
+      }
+      run.ok = true;
+      run.duration = r.plans.front().cost;
+      if (duration_) {
+        run.duration = 0;
+        for (const search::PlanStep& step : r.plans.front().steps) run.duration += duration_(step.action, step.cost);
+      }
+      run.next = memo_.state_id(r.final_states.front());
+      run.plan = std::move(r.plans.front());
+      return true;
+    };
+    if (!attempt(alone_[task]) && !fallback_[task].children.empty()) run.fell_back = attempt(fallback_[task]);
+    run.cut = limited && !run.ok;
+    it = memo_.runs.emplace(key, std::move(run)).first;
+  }
+  const Run& r = it->second;
+  if (r.cut) limited_ = true;
+  if (r.ok && (cheapest_[task] < 0 || r.duration < cheapest_[task])) cheapest_[task] = r.duration;
+  return r;
 }
 
 TimedOrder TaskTimer::time_order(const std::vector<uint32_t>& order, uint32_t state, const std::vector<std::vector<uint32_t>>& groups) {
@@ -148,6 +219,11 @@ TimedOrder TaskTimer::time_order(const std::vector<uint32_t>& order, uint32_t st
       return out;
     }
     now += r.duration;
+    if (now > tasks_[order[i]].latest + kEps) {
+      out.feasible = false;
+      out.message = tasks_[order[i]].label + " would finish later than it may";
+      return out;
+    }
     state = r.next;
     out.durations.push_back(r.duration);
     out.finish.push_back(now);
@@ -244,6 +320,7 @@ private:
       const TaskTimer::Run& r = timer_.run(t, state);
       if (!r.ok) return kNoCost;
       now += r.duration;
+      if (now > timer_.task(t).latest + kEps) return kNoCost;
       state = r.next;
       sum.wait += now;
       sum.late += lateness(timer_.task(t), now);
@@ -355,7 +432,7 @@ private:
     for (uint32_t t : group) {
       if (done & (uint64_t{1} << t)) continue;
       const TaskTimer::Run& r = timer_.run(t, state);
-      if (r.ok) children.push_back({t, r.duration, r.next});
+      if (r.ok && now + r.duration <= timer_.task(t).latest + kEps) children.push_back({t, r.duration, r.next});
     }
     std::stable_sort(children.begin(), children.end(), [](const Child& a, const Child& b) { return a.duration < b.duration; });
     if (children.empty()) return;
@@ -446,8 +523,17 @@ OptimalOrder optimal_order(search::Planner& planner, const lang::ProblemPart& pa
   const auto start = Clock::now();
   OptimalOrder out;
   auto groups = category_groups(tasks);
-  TaskTimer timer(planner, tasks, options.task_search, options.duration);
+  // The reference order's finish times become the limits of the tasks that keep them.
+  std::vector<RequestedTask> limited = tasks;
+  TaskTimer timer(planner, limited, options.task_search, options.duration, options.memo);
   uint32_t s0 = timer.state_id(part.atoms);
+  if (!options.reference.empty()) {
+    out.reference = timer.time_order(options.reference, s0, groups);
+    if (out.reference.feasible)
+      for (std::size_t i = 0; i < options.reference.size(); ++i)
+        if (limited[options.reference[i]].keep_reference_finish)
+          limited[options.reference[i]].latest = std::min(limited[options.reference[i]].latest, out.reference.finish[i]);
+  }
   OrderSearch search(timer, groups, options, out.stats, tasks.size());
   bool small = tasks.size() <= 64;
   for (const auto& g : groups) small = small && g.size() <= options.exact_max_tasks;

@@ -42,6 +42,11 @@ struct OrderOptions {
   bool seen_minimum_bound = false;   // see the header comment
   // How long an action lasts; null: its cost.
   std::function<double(lang::TermId action, double cost)> duration;
+  // An order of all the tasks (indices), timed first; a task with `keep_reference_finish`
+  // may then finish no later than it does there, so the reference itself stays feasible.
+  std::vector<uint32_t> reference;
+  // Where the plans are remembered; null: for this call only. See TimerMemo.
+  struct TimerMemo* memo = nullptr;
 };
 
 struct OrderStats {
@@ -75,25 +80,52 @@ struct OptimalOrder {
   std::vector<double> lower_bound;  // per group: a lower bound on its waiting (= best when proven)
   OrderStats stats;
   std::string method;               // "branch and bound" or "best insertion + pairwise swaps"
+  TimedOrder reference;             // OrderOptions::reference timed (empty without one)
 };
 
 // The requested tasks in category groups, in priority order: the immediate tasks, then
 // one group per rank, then each unlisted task alone. Indices into `tasks`.
 std::vector<std::vector<uint32_t>> category_groups(const std::vector<RequestedTask>& tasks);
 
+// What a TaskTimer learns: every task list planned alone from a state, keyed by the
+// list's content (not its index), so that a caller who times the same requests again
+// from the same states (the executive, replan after replan: the state a request leaves
+// is where the next one starts once it has run as planned) plans each pair once. The
+// plans, durations and search limits must be the same on every use.
+struct TimerMemo {
+  struct Run {
+    bool ok = false;
+    bool fell_back = false;  // the plan is of RequestedTask::fallback
+    bool cut = false;        // no plan, and a search limit cut the search short
+    double duration = 0.0;
+    uint32_t next = 0;       // the state the task leaves
+    search::Plan plan;       // the plan found (ok)
+  };
+  struct VecHash {
+    std::size_t operator()(const std::vector<uint32_t>& v) const;
+  };
+  std::vector<std::vector<lang::TermId>> states;                  // state id -> atoms, first seen order
+  std::unordered_map<std::vector<lang::TermId>, uint32_t, VecHash> ids;  // sorted atoms -> state id
+  std::unordered_map<std::vector<uint32_t>, uint32_t, VecHash> works;    // task list content -> work id
+  std::unordered_map<uint64_t, Run> runs;                         // (state id << 24 | work id) -> run
+  uint64_t hits = 0, plans = 0;                                    // runs found here / planned
+
+  uint32_t state_id(const std::vector<lang::TermId>& atoms);
+  uint32_t work_id(const lang::TaskTree& tree, const lang::TaskTree* fallback);
+  const Run* find(uint32_t state, uint32_t work) const;
+  void clear();
+};
+
 // Times tasks planned alone from states, remembering every (task, state) it has planned.
 class TaskTimer {
 public:
-  struct Run {
-    bool ok = false;
-    double duration = 0.0;
-    uint32_t next = 0;  // the state the task leaves
-  };
+  using Run = TimerMemo::Run;
 
   using Duration = std::function<double(lang::TermId action, double cost)>;
   // `duration` (may be null: an action lasts its cost) times each plan.
+  // `memo` (may be null: one of its own) keeps what it plans beyond its life.
   TaskTimer(search::Planner& planner, const std::vector<RequestedTask>& tasks, const search::SearchLimits& limits,
-            Duration duration = nullptr);
+            Duration duration = nullptr, TimerMemo* memo = nullptr);
 
   // The id of a state given by its atoms (in the order the planner should see them).
   uint32_t state_id(const std::vector<lang::TermId>& atoms);
@@ -108,17 +140,15 @@ public:
   TimedOrder time_order(const std::vector<uint32_t>& order, uint32_t state, const std::vector<std::vector<uint32_t>>& groups);
 
 private:
-  struct VecHash {
-    std::size_t operator()(const std::vector<lang::TermId>& v) const;
-  };
   search::Planner& planner_;
   const std::vector<RequestedTask>& tasks_;
   search::SearchLimits limits_;
   Duration duration_;
+  TimerMemo own_memo_;
+  TimerMemo& memo_;
   std::vector<lang::TaskTree> alone_;                 // task -> a task list holding only it
-  std::vector<std::vector<lang::TermId>> states_;     // state id -> atoms, planner order
-  std::unordered_map<std::vector<lang::TermId>, uint32_t, VecHash> ids_;  // sorted atoms -> state id
-  std::unordered_map<uint64_t, Run> runs_;            // (state id << 16 | task) -> run
+  std::vector<lang::TaskTree> fallback_;              // task -> one holding its fallback (empty: none)
+  std::vector<uint32_t> work_;                        // task -> its work id in the memo
   std::vector<double> cheapest_;                      // task -> cheapest duration seen, -1 none
   bool limited_ = false;
   OrderStats stats_;

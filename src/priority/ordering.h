@@ -28,6 +28,14 @@ struct RequestedTask {
   double time = 0.0;                  // table time (a sub-list: the sum of its listed tasks)
   uint32_t atoms = 0;                 // task atoms inside: the plan tree roots it owns
   double due = std::numeric_limits<double>::infinity();  // deadline from the order's time 0 (optimal_order)
+  // optimal_order: a hard limit on when it finishes (from the order's time 0); orders
+  // that finish it later are not considered. With `keep_reference_finish`, the limit is
+  // when it finishes in OrderOptions::reference (the executive's table order).
+  double latest = std::numeric_limits<double>::infinity();
+  bool keep_reference_finish = false;
+  // optimal_order: planned instead from a state where `tree` has no plan (the executive:
+  // a preempted request's whole task, when what is left of it no longer fits). May be null.
+  const lang::TaskTree* fallback = nullptr;
 };
 
 // The requested tasks of one problem part with their table entries. Warns (at the task)

@@ -24,10 +24,8 @@ chop_bench::Morning morning(uint64_t seed, int requests) {
   return chop_bench::random_morning(seed, o);
 }
 
-// Deterministic: the optimal order without its wall-clock budget.
 SimResult run_optimal(const chop_bench::LoadedMorning& m) {
   SimOptions so = m.options(Policy::PRIORITY, Order::OPTIMAL);
-  so.optimal_time_limit = 0;
   return simulate(m.model, m.functions, &m.table, m.part().atoms, m.tasks, m.events.events, so);
 }
 
@@ -159,8 +157,7 @@ struct TwoRequests : ::testing::Test {
   SimResult run(Order order) {
     SimOptions so;
     so.order = order;
-    so.optimal_time_limit = 0;
-    return simulate(home.model, functions, &home.table, home.model.problems.at(0).parts.at(0).atoms, {}, events.events, so);
+      return simulate(home.model, functions, &home.table, home.model.problems.at(0).parts.at(0).atoms, {}, events.events, so);
   }
 };
 
