@@ -113,6 +113,7 @@ struct RequestInfo {
   double table_time = 0; // execution time from the table
   RequestState state = RequestState::WAITING;
   double arrival = 0;
+  double deadline = -1;  // when it should be done by; -1: no deadline
   double start = -1;     // its first action started; -1: not yet
   double finish = -1;    // done, impossible or cancelled; -1: not yet
   std::string reason;    // IMPOSSIBLE: why
@@ -138,6 +139,12 @@ struct ScheduleRow {
   double arrival = 0, start = -1, finish = -1;
   double response = -1;   // finish - arrival, for requests done
   bool projected = false; // start/finish are a forecast from the current plan
+  double deadline = -1;   // -1: none
+  // With a deadline: done by it (`met`), or done after it or still open past it (`missed`,
+  // forecast when `projected`); neither while it may still be met, or when impossible or
+  // cancelled. `lateness` is finish - deadline (negative: done that much early).
+  bool met = false, missed = false;
+  double lateness = 0;
   std::string reason;
   uint32_t actions = 0, failures = 0, preemptions = 0;
 };
@@ -148,11 +155,15 @@ struct Schedule {
   std::size_t requests = 0, done = 0, impossible = 0, cancelled = 0, unfinished = 0;
   double total_response = 0, mean_response = 0, max_response = 0;
   double makespan = 0;  // the last finish of a request done
+  std::size_t deadlines = 0, met = 0, missed = 0;  // requests with a deadline; met; missed
+  double total_lateness = 0;                       // past the deadlines missed
   struct Category {
     std::string name;
     int rank = 0;
     std::size_t done = 0;
     double total_response = 0;
+    std::size_t missed = 0;  // deadlines missed
+    double lateness = 0;
   };
   std::vector<Category> categories;  // by rank
 };
@@ -222,7 +233,11 @@ public:
   std::vector<Diagnostic> warnings() const;
 
   // A request arrives; returns its id. `source` names the text in error messages.
-  uint32_t submit(const std::string& task, std::optional<double> time = std::nullopt, const std::string& source = "request");
+  // `deadline` (the executive's clock, like `time`) is when it should be done by: the
+  // schedule says whether it was met and by how much, and RequestOrder::OPTIMAL orders
+  // by least lateness first. A deadline that is negative or not a number throws chop::Error.
+  uint32_t submit(const std::string& task, std::optional<double> time = std::nullopt, const std::string& source = "request",
+                  std::optional<double> deadline = std::nullopt);
   // Cancels a request that has not finished; returns false when it had (done, impossible
   // or cancelled). An action of it that is running goes on until it is reported; nothing
   // more is done for it.

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "api/session_impl.h"
@@ -88,6 +90,10 @@ ScheduleRow to_public(const lang::TermStore& ts, const exec::ScheduleEntry& e) {
   r.finish = e.finish;
   r.response = e.response;
   r.projected = e.projected;
+  r.deadline = e.deadline;
+  r.met = e.met;
+  r.missed = e.missed;
+  r.lateness = e.lateness;
   r.reason = e.reason;
   r.actions = e.actions;
   r.failures = e.failures;
@@ -109,7 +115,11 @@ Schedule to_public(const lang::TermStore& ts, const exec::ExecSchedule& s) {
   out.mean_response = t.mean_response;
   out.max_response = t.max_response;
   out.makespan = t.makespan;
-  for (const auto& c : t.categories) out.categories.push_back({c.name, c.rank, c.done, c.total_response});
+  out.deadlines = t.deadlines;
+  out.met = t.met;
+  out.missed = t.missed;
+  out.total_lateness = t.total_lateness;
+  for (const auto& c : t.categories) out.categories.push_back({c.name, c.rank, c.done, c.total_response, c.missed, c.lateness});
   return out;
 }
 
@@ -195,6 +205,7 @@ struct Executive::Impl {
     r.table_time = q.table_time;
     r.state = static_cast<RequestState>(q.status);
     r.arrival = q.arrival;
+    r.deadline = q.deadline;
     r.start = q.start;
     r.finish = q.finish;
     r.reason = q.reason;
@@ -266,12 +277,22 @@ bool Executive::started() const { return impl_->ex != nullptr; }
 const ExecutiveOptions& Executive::options() const { return impl_->options; }
 std::vector<Diagnostic> Executive::warnings() const { return impl_->in.warnings(); }
 
-uint32_t Executive::submit(const std::string& task, std::optional<double> time, const std::string& source) {
+uint32_t Executive::submit(const std::string& task, std::optional<double> time, const std::string& source, std::optional<double> deadline) {
   Impl& m = *impl_;
   exec::Executive& ex = m.live();
   lang::TermId t = 0;
   m.in.guarded([&] { t = exec::read_task_text(m.in.model, *m.in.model.terms, source, task); });
-  return ex.submit(t, m.at(time));
+  if (deadline && !(*deadline >= 0 && std::isfinite(*deadline))) {
+    Diagnostic d;
+    d.severity = "error";
+    d.file = source;
+    char found[32];
+    std::snprintf(found, sizeof found, "%g", *deadline);
+    d.message = std::string("expected a deadline: a time of the executive's clock, 0 or more, found ") + found;
+    d.rendered = source + ": error: " + d.message;
+    throw Error(std::move(d));
+  }
+  return ex.submit(t, m.at(time), deadline ? *deadline : -1.0);
 }
 
 bool Executive::cancel(uint32_t request, std::optional<double> time) {

@@ -695,12 +695,13 @@ ExecSchedule Executive::schedule() const {
   if (table_)
     for (const auto& c : table_->categories()) tot.categories.push_back({c.name, c.rank, 0, 0.0, 0, 0.0});
   std::sort(tot.categories.begin(), tot.categories.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
-  for (const ScheduleEntry& e : out.entries) {
+  for (ScheduleEntry& e : out.entries) {
     if (e.deadline >= 0 && e.status != RequestStatus::IMPOSSIBLE && e.status != RequestStatus::CANCELLED) {
       ++tot.deadlines;
       // Done late, or still open (its forecast finish, else now) past the deadline.
       double end = e.finish >= 0 ? e.finish : now_;
       if (end > e.deadline + 1e-9) {
+        e.missed = true;
         ++tot.missed;
         tot.total_lateness += end - e.deadline;
         for (auto& c : tot.categories)
@@ -709,6 +710,7 @@ ExecSchedule Executive::schedule() const {
             c.lateness += end - e.deadline;
           }
       } else if (e.status == RequestStatus::DONE) {
+        e.met = true;
         ++tot.met;
       }
     }

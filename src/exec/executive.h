@@ -140,6 +140,7 @@ struct ScheduleEntry {
   double response = -1.0;   // finish - arrival, for requests done
   double deadline = -1.0;   // -1: none
   double lateness = 0.0;    // with a deadline: finish - deadline (negative: done that much early)
+  bool met = false, missed = false;  // with a deadline: done by it; done after it, or open past it (as the totals count)
   bool projected = false;   // start/finish are a forecast from the current plan
   std::string reason;
   uint32_t actions = 0, failures = 0, preemptions = 0;

@@ -161,6 +161,63 @@ TEST(PublicExecutive, EmergencyPreemptsAtTheNextActionBoundary) {
   EXPECT_TRUE(preempt_logged);
 }
 
+// Water (9 minutes from the dock) with a deadline of 9, and the TV (3 minutes), both at 0.
+Schedule water_and_tv(RequestOrder order) {
+  Executive ex;
+  load_home(ex);
+  ExecutiveOptions o;
+  o.order = order;
+  o.submit_problem_tasks = false;
+  ex.start(o);
+  EXPECT_EQ(ex.submit("(send_water person1)", 0.0, "request", 9.0), 0u);
+  ex.submit("(open_tv tv)", 0.0);
+  EXPECT_EQ(ex.request(0).deadline, 9);
+  EXPECT_EQ(ex.request(1).deadline, -1);
+  double t = 0;
+  while (std::optional<Action> a = ex.next_action(t)) {
+    t += a->duration;
+    ex.done(a->id, t);
+  }
+  return ex.schedule();
+}
+
+TEST(PublicExecutive, DeadlinesAreMetOrMissedInTheSchedule) {
+  Schedule table = water_and_tv(RequestOrder::TABLE);
+  const ScheduleRow& late = table.rows.at(0);
+  EXPECT_EQ(late.deadline, 9);
+  EXPECT_EQ(late.finish, 10);
+  EXPECT_TRUE(late.missed);
+  EXPECT_FALSE(late.met);
+  EXPECT_EQ(late.lateness, 1);
+  EXPECT_FALSE(table.rows.at(1).missed || table.rows.at(1).met);  // no deadline
+  EXPECT_EQ(table.deadlines, 1u);
+  EXPECT_EQ(table.missed, 1u);
+  EXPECT_EQ(table.total_lateness, 1);
+  // The optimal order puts the water first and meets it, 1 minute early.
+  Schedule optimal = water_and_tv(RequestOrder::OPTIMAL);
+  const ScheduleRow& met = optimal.rows.at(0);
+  EXPECT_EQ(met.finish, 9);
+  EXPECT_TRUE(met.met);
+  EXPECT_FALSE(met.missed);
+  EXPECT_EQ(met.lateness, 0);
+  EXPECT_EQ(optimal.met, 1u);
+  EXPECT_EQ(optimal.missed, 0u);
+}
+
+TEST(PublicExecutive, BadDeadlineIsAnErrorAndChangesNothing) {
+  Executive ex;
+  load_home(ex);
+  ex.start();
+  std::size_t before = ex.requests().size();
+  try {
+    ex.submit("(open_tv tv)", 0.0, "request", -3.0);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "request: error: expected a deadline: a time of the executive's clock, 0 or more, found -3");
+  }
+  EXPECT_EQ(ex.requests().size(), before);
+}
+
 struct BadTask {
   const char* text;
   const char* rendered_start;  // the message's first line
