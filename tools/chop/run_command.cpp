@@ -80,7 +80,7 @@ Command run_command() {
     a->app->add_option("--order", a->order,
                        "Inside each category, table: shorter table time first; optimal: at each replan, least total lateness past "
                        "the deadlines, then least total waiting, from where the robot is (exact up to 8 open requests a category, "
-                       "a heuristic beyond; the log says which)")
+                       "a heuristic beyond; the log says which), no emergency finishing later than under table from the same state")
         ->check(CLI::IsMember({"table", "optimal"}))
         ->default_str("table");
     a->app->add_option("--preempt-rank", a->preempt_rank, "Categories with this rank or better preempt the running task (0: none)")->default_str("1");
