@@ -204,7 +204,15 @@ components:
       type: object
       required: [task]
       additionalProperties: false
-      properties: {task: {type: string, example: "(emergency_fall grandma)"}}
+      properties:
+        task: {type: string, example: "(emergency_fall grandma)"}
+        within:
+          type: number
+          minimum: 0
+          description: >-
+            optional: the request should be done within this many seconds of its arrival. The
+            deadline (arrival + within) is journaled; under --order optimal the robot orders each
+            category by least lateness first; the schedule says met or missed.
     Submitted:
       type: object
       required: [id, status]
@@ -232,6 +240,7 @@ components:
         actions: {type: integer, minimum: 0}
         failures: {type: integer, minimum: 0}
         preemptions: {type: integer, minimum: 0}
+        deadline: {$ref: "#/components/schemas/Time", description: "when it should be done by (arrival + within); null: no deadline"}
     RequestList:
       type: object
       required: [requests, retired]
@@ -367,7 +376,7 @@ components:
                   steps: {type: array, items: {type: integer, minimum: 1}, description: the step numbers below this node}
     Schedule:
       type: object
-      required: [policy, rows, requests, done, impossible, cancelled, unfinished, total_response, mean_response, max_response, makespan, categories, retired]
+      required: [policy, rows, requests, done, impossible, cancelled, unfinished, total_response, mean_response, max_response, makespan, categories, retired, deadlines, met, missed, total_lateness]
       additionalProperties: false
       properties:
         policy: {type: string, enum: [priority, arrival, jshop2]}
@@ -377,7 +386,7 @@ components:
           type: array
           items:
             type: object
-            required: [request, task, category, rank, status, arrival, start, finish, response, projected, reason, actions, failures, preemptions]
+            required: [request, task, category, rank, status, arrival, start, finish, response, projected, reason, actions, failures, preemptions, deadline, met, missed, lateness]
             additionalProperties: false
             properties:
               request: {type: integer}
@@ -394,6 +403,10 @@ components:
               actions: {type: integer}
               failures: {type: integer}
               preemptions: {type: integer}
+              deadline: {$ref: "#/components/schemas/Time"}
+              met: {type: boolean, description: done by its deadline}
+              missed: {type: boolean, description: "done after its deadline, or open past it (forecast when projected)"}
+              lateness: {$ref: "#/components/schemas/Time", description: finish minus deadline (negative when early); null without a deadline or a finish}
         requests: {type: integer}
         done: {type: integer}
         impossible: {type: integer}
@@ -403,17 +416,23 @@ components:
         mean_response: {type: number}
         max_response: {type: number}
         makespan: {type: number}
+        deadlines: {type: integer, description: requests with a deadline}
+        met: {type: integer}
+        missed: {type: integer}
+        total_lateness: {type: number, description: time past the deadlines missed}
         categories:
           type: array
           items:
             type: object
-            required: [name, rank, done, total_response]
+            required: [name, rank, done, total_response, missed, lateness]
             additionalProperties: false
             properties:
               name: {type: string}
               rank: {type: integer}
               done: {type: integer}
               total_response: {type: number}
+              missed: {type: integer, description: deadlines missed}
+              lateness: {type: number, description: time past the deadlines missed}
     TaskKinds:
       type: object
       required: [kinds]

@@ -646,6 +646,7 @@ Releases the GIL while it plans.)doc");
       .def_readonly("actions", &chop::RequestInfo::actions)
       .def_readonly("failures", &chop::RequestInfo::failures)
       .def_readonly("preemptions", &chop::RequestInfo::preemptions)
+      .def_readonly("deadline", &chop::RequestInfo::deadline, "When it should be done by; -1: no deadline.")
       .def("__repr__", [](const chop::RequestInfo& r) { return "<chop.Request " + std::to_string(r.id) + " " + r.task + " " + chop::to_string(r.state) + ">"; });
 
   py::class_<chop::Event>(m, "Event", "A line of the executive's log: seq, time, kind, request (-1: none), text.")
@@ -670,7 +671,11 @@ Releases the GIL while it plans.)doc");
       .def_readonly("reason", &chop::ScheduleRow::reason)
       .def_readonly("actions", &chop::ScheduleRow::actions)
       .def_readonly("failures", &chop::ScheduleRow::failures)
-      .def_readonly("preemptions", &chop::ScheduleRow::preemptions);
+      .def_readonly("preemptions", &chop::ScheduleRow::preemptions)
+      .def_readonly("deadline", &chop::ScheduleRow::deadline, "When it should be done by; -1: no deadline.")
+      .def_readonly("met", &chop::ScheduleRow::met, "Done by its deadline.")
+      .def_readonly("missed", &chop::ScheduleRow::missed, "Done after its deadline, or still open past it.")
+      .def_readonly("lateness", &chop::ScheduleRow::lateness, "finish - deadline (negative: early).");
 
   py::class_<chop::Schedule>(m, "Schedule", "The executive's schedule: rows (in arrival order) and totals.")
       .def_property_readonly("policy", [](const chop::Schedule& s) { return chop::to_string(s.policy); })
@@ -684,6 +689,11 @@ Releases the GIL while it plans.)doc");
       .def_readonly("mean_response", &chop::Schedule::mean_response)
       .def_readonly("max_response", &chop::Schedule::max_response)
       .def_readonly("makespan", &chop::Schedule::makespan)
+      .def_readonly("retired", &chop::Schedule::retired, "Finished requests no longer held (not in rows; the totals count them).")
+      .def_readonly("deadlines", &chop::Schedule::deadlines)
+      .def_readonly("met", &chop::Schedule::met)
+      .def_readonly("missed", &chop::Schedule::missed)
+      .def_readonly("total_lateness", &chop::Schedule::total_lateness)
       .def("__iter__", [](const chop::Schedule& s) { return py::iter(py::cast(s.rows)); })
       .def("__len__", [](const chop::Schedule& s) { return s.rows.size(); });
 
@@ -768,9 +778,12 @@ the state (an unknown id, done() for an action not running) raises chop.StateErr
           "keep_finished: finished requests held beyond this many are retired (0: all are held).")
       .def_property_readonly("started", [](PyExecutive& e) { return e.ex.started(); })
       .def_property_readonly("warnings", [](PyExecutive& e) { return e.ex.warnings(); })
-      .def("submit", [](PyExecutive& e, const std::string& task, OptTime time, const std::string& source) { return e.call_checked([&] { return e.ex.submit(task, time, source); }); },
-           py::arg("task"), py::kw_only(), py::arg("time") = py::none(), py::arg("source") = "request",
-           "A request arrives, e.g. '(emergency_fall grandma)'; returns its id. Raises chop.Error for a task that is not ground or unknown.")
+      .def("submit", [](PyExecutive& e, const std::string& task, OptTime time, const std::string& source, OptTime deadline) {
+             return e.call_checked([&] { return e.ex.submit(task, time, source, deadline); });
+           },
+           py::arg("task"), py::kw_only(), py::arg("time") = py::none(), py::arg("source") = "request", py::arg("deadline") = py::none(),
+           "A request arrives, e.g. '(emergency_fall grandma)'; returns its id. deadline: when it should be done by, on the "
+           "executive's clock. Raises chop.Error for a task that is not ground or unknown, or a negative deadline.")
       .def("cancel", [](PyExecutive& e, uint32_t request, OptTime time) { return e.call_checked([&] { return e.ex.cancel(request, time); }); },
            py::arg("request"), py::kw_only(), py::arg("time") = py::none(), "Cancels a request; False when it had already finished.")
       .def("next_action", [](PyExecutive& e, OptTime time) { return e.call_checked([&] { return e.ex.next_action(time); }); },

@@ -143,6 +143,7 @@ class Request:
     actions: int
     failures: int
     preemptions: int
+    deadline: float  # -1: none
 
 class Event:
     seq: int
@@ -166,6 +167,10 @@ class ScheduleRow:
     actions: int
     failures: int
     preemptions: int
+    deadline: float  # -1: none
+    met: bool
+    missed: bool
+    lateness: float
 
 class Schedule:
     policy: str
@@ -179,6 +184,11 @@ class Schedule:
     mean_response: float
     max_response: float
     makespan: float
+    retired: int
+    deadlines: int
+    met: int
+    missed: int
+    total_lateness: float
     def __iter__(self) -> Iterator[ScheduleRow]: ...
     def __len__(self) -> int: ...
 
@@ -216,7 +226,7 @@ class Executive:
     def start(self, *, policy: str = "priority", order: str = "table", preempt_rank: int = 1, submit_problem_tasks: bool = True,
               keep_log: bool = True, replan_every_action: bool = False, node_limit: int = 200000, time_limit: Optional[float] = None,
               max_depth: int = 1000000, keep_finished: int = 0) -> None: ...
-    def submit(self, task: str, *, time: Optional[float] = None, source: str = "request") -> int: ...
+    def submit(self, task: str, *, time: Optional[float] = None, source: str = "request", deadline: Optional[float] = None) -> int: ...
     def cancel(self, request: int, *, time: Optional[float] = None) -> bool: ...
     def next_action(self, *, time: Optional[float] = None) -> Optional[ExecAction]: ...
     def done(self, action: int, *, time: Optional[float] = None) -> None: ...

@@ -196,6 +196,27 @@ def test_finished_requests_beyond_keep_finished_are_retired():
     assert ex.cancel(first, time=t) is False
 
 
+def test_deadlines_are_met_or_missed_and_a_bad_one_is_refused():
+    ex = chop.Executive()
+    load(ex, False)
+    ex.start(submit_problem_tasks=False)
+    easy = ex.submit("(open_tv tv)", time=0.0, deadline=100.0)
+    hard = ex.submit("(send_water person1)", time=0.0, deadline=0.0)
+    with pytest.raises(chop.Error):
+        ex.submit("(open_tv tv)", time=0.0, deadline=-5.0)
+    assert len(ex.requests()) == 2, "the refused request changed nothing"
+    assert ex.request(easy).deadline == 100.0
+    t = 0.0
+    while (a := ex.next_action(time=t)) is not None:
+        t += 1.0
+        ex.done(a.id, time=t)
+    rows = {r.request: r for r in ex.schedule()}
+    assert rows[easy].met and not rows[easy].missed
+    assert rows[hard].missed and rows[hard].lateness > 0
+    s = ex.schedule()
+    assert (s.deadlines, s.met, s.missed) == (2, 1, 1)
+
+
 def test_cancel_and_world():
     ex = chop.Executive()
     load(ex, False)

@@ -37,6 +37,7 @@ std::string op_line(const Op& op) {
     case Op::Kind::SUBMIT:
       j["task"] = op.task;
       j["id"] = op.id;
+      if (op.deadline >= 0) j["deadline"] = op.deadline;
       break;
     case Op::Kind::CANCEL: j["request"] = op.id; break;
     case Op::Kind::NEXT:
@@ -104,6 +105,11 @@ Op parse_op_line(const std::string& line, const std::string& file, uint32_t line
       if (!j.contains("task") || !j["task"].is_string()) throw_at(file, padded, base, "journal line needs \"task\", a string");
       op.task = j["task"].get<std::string>();
       op.id = number("id");
+      if (j.contains("deadline")) {
+        if (!j["deadline"].is_number() || j["deadline"].get<double>() < 0)
+          throw_at(file, padded, base, "journal line's \"deadline\" must be a number, 0 or more");
+        op.deadline = j["deadline"].get<double>();
+      }
       break;
     case Op::Kind::CANCEL: op.id = number("request"); break;
     case Op::Kind::NEXT:
@@ -154,7 +160,9 @@ JournalContents read_journal(const std::string& path) {
 
 void apply_op(Executive& ex, Op& op) {
   switch (op.kind) {
-    case Op::Kind::SUBMIT: op.id = ex.submit(op.task, op.time); break;
+    case Op::Kind::SUBMIT:
+      op.id = ex.submit(op.task, op.time, "request", op.deadline >= 0 ? std::optional<double>(op.deadline) : std::nullopt);
+      break;
     case Op::Kind::CANCEL: ex.cancel(static_cast<uint32_t>(op.id), op.time); break;
     case Op::Kind::NEXT: {
       std::optional<Action> a = ex.next_action(op.time);

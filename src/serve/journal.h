@@ -34,6 +34,8 @@ struct Op {
   Kind kind = Kind::SUBMIT;
   double time = 0;
   std::string task;     // SUBMIT: the task as the caller wrote it
+  double deadline = -1; // SUBMIT: when it should be done by, on the executive's clock; -1: none
+  double within = -1;   // SUBMIT, as the caller gave it: the deadline is the arrival + within (not journaled)
   uint64_t id = 0;      // SUBMIT: request id given; CANCEL: the request; NEXT: the action
                         // given (0: none); DONE, FAILED: the action
   WorldChange change;   // FAILED, WORLD

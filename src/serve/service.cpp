@@ -1,6 +1,7 @@
 #include "serve/service.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <variant>
 #include <nlohmann/json.hpp>
@@ -27,7 +28,7 @@ json request_json(const RequestInfo& r) {
           {"arrival", r.arrival}, {"start", time_or_null(r.start)},
           {"finish", time_or_null(r.finish)}, {"reason", r.reason},
           {"actions", r.actions}, {"failures", r.failures},
-          {"preemptions", r.preemptions}};
+          {"preemptions", r.preemptions}, {"deadline", time_or_null(r.deadline)}};
 }
 
 json action_object(const Action& a, double lease_end) {
@@ -351,23 +352,35 @@ Reply Service::reply_for(const Op& op) const {
 
 void Service::commit(Op& op) {
   op.time = now();
+  if (op.within >= 0) op.deadline = op.time + op.within;
   apply_op(ex_, op);  // throws, changing nothing, for input that does not fit
   if (journal_.is_open()) journal_.write(op);  // made durable by handle() before the reply
   remember(op.key, reply_for(op));
 }
 
 Reply Service::submit(const Call& call) {
-  auto body = read_body(call, false, {"task"});
+  auto body = read_body(call, false, {"task", "within"});
   if (auto* r = std::get_if<Reply>(&body)) return *r;
   const json& j = std::get<json>(body);
   if (!j.contains("task") || !j["task"].is_string())
     return error_reply(400, diagnostic_at(BODY, call.body, 0, "expected a field \"task\" with a task, such as {\"task\": \"(send_water person1)\"}"));
+  double within = -1;
+  if (j.contains("within")) {
+    const json& w = j["within"];
+    if (!w.is_number() || !std::isfinite(w.get<double>()) || w.get<double>() < 0) {
+      std::size_t at = call.body.find("\"within\"");
+      return error_reply(400, diagnostic_at(BODY, call.body, at == std::string::npos ? 0 : at,
+                                            "expected \"within\" to be a number of seconds, 0 or more, found " + dump(w).substr(0, 100)));
+    }
+    within = w.get<double>();
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto r = replayed_reply(call.idempotency_key)) return *r;
   Op op;
   op.kind = Op::Kind::SUBMIT;
   op.task = j["task"].get<std::string>();
   op.key = call.idempotency_key;
+  op.within = within;
   try {
     commit(op);
   } catch (const Error& e) {
@@ -505,14 +518,18 @@ Reply Service::schedule() const {
     rows.push_back({{"request", r.request}, {"task", r.task}, {"category", r.category}, {"rank", r.rank},
                     {"status", to_string(r.state)}, {"arrival", r.arrival}, {"start", time_or_null(r.start)},
                     {"finish", time_or_null(r.finish)}, {"response", time_or_null(r.response)}, {"projected", r.projected},
-                    {"reason", r.reason}, {"actions", r.actions}, {"failures", r.failures}, {"preemptions", r.preemptions}});
+                    {"reason", r.reason}, {"actions", r.actions}, {"failures", r.failures}, {"preemptions", r.preemptions},
+                    {"deadline", time_or_null(r.deadline)}, {"met", r.met}, {"missed", r.missed},
+                    {"lateness", r.deadline >= 0 && r.finish >= 0 ? json(r.lateness) : json(nullptr)}});
   json cats = json::array();
-  for (const auto& c : s.categories) cats.push_back({{"name", c.name}, {"rank", c.rank}, {"done", c.done}, {"total_response", c.total_response}});
+  for (const auto& c : s.categories) cats.push_back({{"name", c.name}, {"rank", c.rank}, {"done", c.done}, {"total_response", c.total_response},
+                    {"missed", c.missed}, {"lateness", c.lateness}});
   return json_reply(200, {{"policy", to_string(s.policy)}, {"rows", rows}, {"requests", s.requests}, {"done", s.done},
                           {"impossible", s.impossible}, {"cancelled", s.cancelled}, {"unfinished", s.unfinished},
                           {"total_response", s.total_response}, {"mean_response", s.mean_response},
                           {"max_response", s.max_response}, {"makespan", s.makespan}, {"categories", cats},
-                          {"retired", s.retired}});
+                          {"retired", s.retired}, {"deadlines", s.deadlines}, {"met", s.met}, {"missed", s.missed},
+                          {"total_lateness", s.total_lateness}});
 }
 
 Reply Service::health() const {

@@ -78,6 +78,26 @@ class HappyPaths(ServeCase):
         ops = [line["op"] for line in journal_lines(self.journal)]
         self.assertEqual(ops, ["next", "failed", "world", "submit", "cancel"])
 
+    def test_a_deadline_is_journaled_and_judged(self):
+        sub = self.call("POST", "/requests", {"task": "(open_tv tv)", "within": 3600}, expect=201)[2]
+        req = self.call("GET", f"/requests/{sub['id']}", expect=200)[2]
+        self.assertAlmostEqual(req["deadline"], req["arrival"] + 3600, places=3)
+        tight = self.call("POST", "/requests", {"task": "(send_water person1)", "within": 0}, expect=201)[2]
+        while True:
+            status, _, a = self.call("POST", "/actions/next")
+            if status == 204:
+                break
+            self.call("POST", f"/actions/{a['id']}/done", expect=200)
+        sched = self.call("GET", "/schedule", expect=200)[2]
+        rows = {r["request"]: r for r in sched["rows"]}
+        self.assertTrue(rows[sub["id"]]["met"], "an hour is enough to switch the TV on")
+        self.assertTrue(rows[tight["id"]]["missed"], "no water arrives within 0 s")
+        self.assertGreater(rows[tight["id"]]["lateness"], 0)
+        self.assertIsNone(rows[0]["deadline"], "the problem's own task has no deadline")
+        self.assertEqual((sched["deadlines"], sched["met"], sched["missed"]), (2, 1, 1))
+        submits = [line for line in journal_lines(self.journal) if line["op"] == "submit"]
+        self.assertEqual([round(line["deadline"] - line["t"], 3) for line in submits], [3600, 0])
+
     def test_idempotency_key_applies_once(self):
         key = {"Idempotency-Key": "morning-1"}
         first = self.call("POST", "/requests", {"task": "(open_tv tv)"}, expect=201, headers=key)[2]
@@ -157,6 +177,9 @@ class Refusals(ServeCase):
         ("POST", "/requests", b'{"task": "(open_tv)"}', "application/json", 422, "request:1:"),
         ("POST", "/requests", b'{"task": "(open_tv ?x)"}', "application/json", 422, "request:1:10: error: expected a constant"),
         ("POST", "/requests", b'{"task": "(open_tv tv)"}', "text/plain", 415, "expected Content-Type: application/json"),
+        ("POST", "/requests", b'{"task": "(open_tv tv)", "within": -1}', "application/json", 400,
+         'request body:1:26: error: expected "within" to be a number of seconds, 0 or more, found -1'),
+        ("POST", "/requests", b'{"task": "(open_tv tv)", "within": "soon"}', "application/json", 400, 'found "soon"'),
         ("POST", "/world", b'{"add": ["(blocked ?room)"]}', "application/json", 422, "world.add[0]:1:10"),
         ("POST", "/world", b'{"add": "(blocked kitchen)"}', "application/json", 400, "'add' must be an array"),
         ("POST", "/actions/1/failed", b'{"add": [1]}', "application/json", 400, "'add' must be an array of atoms given as strings"),
