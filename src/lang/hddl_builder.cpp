@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace chop::lang {
@@ -626,6 +627,7 @@ private:
     }
     return out;
   }
+  std::unordered_set<SymbolId> changed_predicates_;  // see find_changed_predicates()
   std::vector<std::pair<uint32_t, Typed>> parameters(const NodeRef& list) {
     std::vector<std::pair<uint32_t, Typed>> out;
     for (const Typed& t : typed_list(list, true, "parameters")) {
@@ -776,6 +778,81 @@ private:
     d.operators.push_back(std::move(op));
   }
 
+  // The predicates some action adds or deletes; the others never change.
+  void find_changed_predicates() {
+    changed_predicates_.clear();
+    for (const auto& op : model_.domain.operators)
+      for (const EffectList* list : {&op.add, &op.del})
+        for (const auto& e : list->items) note_changed(e);
+  }
+  void note_changed(const Effect& e) {
+    if (e.kind == Effect::Kind::ATOM || e.kind == Effect::Kind::PROTECTION) {
+      if (terms_.kind(e.atom) == TermKind::CONS) changed_predicates_.insert(terms_.symbol_of(terms_.head(e.atom)));
+    }
+    for (const auto& inner : e.effects) note_changed(inner);
+  }
+  // `t` with each variable replaced by its term in `binding`; false if `t` holds a
+  // variable `binding` lacks, or a call.
+  bool substitute(TermId t, const std::unordered_map<uint32_t, TermId>& binding, TermId& out) {
+    switch (terms_.kind(t)) {
+      case TermKind::VAR: {
+        auto it = binding.find(terms_.node(t).a);
+        if (it == binding.end()) return false;
+        out = it->second;
+        return true;
+      }
+      case TermKind::CONS: {
+        TermId head = 0, tail = 0;
+        if (!substitute(terms_.head(t), binding, head) || !substitute(terms_.tail(t), binding, tail)) return false;
+        out = terms_.cons(head, tail);
+        return true;
+      }
+      case TermKind::CALL: return false;
+      default: out = t; return true;
+    }
+  }
+  // Competition methods often leave parameters that only their subtasks name
+  // (Satellite's do_mission names neither the satellite nor the instrument), which the
+  // precondition would enumerate over their types. A precondition atom of an action
+  // among the subtasks whose predicate no action changes holds when the method is
+  // applied exactly when it holds at that action, so it joins the method's
+  // precondition: it binds those parameters from the state instead, and cuts only
+  // decompositions whose action could never apply. (HyperTensioN's pullup does more.)
+  void pull_up_static_preconditions(const TaskTree& tasks, std::vector<Expr>& conjuncts) {
+    const auto& d = model_.domain;
+    std::unordered_set<TermId> present;
+    for (const auto& c : conjuncts)
+      if (c.kind == ExprKind::ATOM) present.insert(c.term);
+    for (const auto& t : tasks.children) {
+      if (!t.is_atom) continue;
+      auto ops = d.operators_by_name.find(t.name);
+      if (ops == d.operators_by_name.end()) continue;
+      const std::vector<TermId> args = terms_.elements(t.task);
+      for (uint32_t index : ops->second) {
+        const Operator& op = d.operators[index];
+        const std::vector<TermId> head = terms_.elements(op.head);
+        if (head.size() != args.size()) continue;
+        std::unordered_map<uint32_t, TermId> binding;
+        for (std::size_t k = 1; k < head.size(); ++k)
+          if (terms_.kind(head[k]) == TermKind::VAR) binding.emplace(terms_.node(head[k]).a, args[k]);
+        auto pull = [&](const Expr& e) {
+          if (e.kind != ExprKind::ATOM || changed_predicates_.count(e.pred)) return;
+          TermId atom = 0;
+          if (!substitute(e.term, binding, atom) || !present.insert(atom).second) return;
+          Expr pulled = e;
+          pulled.term = atom;
+          pulled.pos = t.pos;
+          conjuncts.push_back(std::move(pulled));
+        };
+        if (op.pre.expr.kind == ExprKind::AND) {
+          for (const auto& c : op.pre.expr.children) pull(c);
+        } else {
+          pull(op.pre.expr);
+        }
+      }
+    }
+  }
+
   void method(const NodeRef& n, const std::vector<NodeRef>& items) {
     Method m;
     m.pos = n.pos();
@@ -826,6 +903,7 @@ private:
     std::vector<Expr> conjuncts;
     if (pre) append_conjuncts(expr(*pre), conjuncts);
     if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
+    pull_up_static_preconditions(b.tasks, conjuncts);
     b.pre = typed_precondition(params, head_vars, std::move(conjuncts), subtask_vars, pre ? pre->pos() : n.pos());
     m.branches.push_back(std::move(b));
     vars_ = nullptr;
@@ -1001,13 +1079,18 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
       info_.constants.emplace_back(name(members[k], "a constant name"), object_type());
     }
   }
+  // Actions before methods (each kept in file order), so that a method can read the
+  // preconditions of the actions among its subtasks.
+  for (std::size_t i = 2; i < items.size(); ++i) {
+    auto parts = items[i].children();
+    if (parts[0].is_symbol(":action")) action(items[i], parts);
+  }
+  find_changed_predicates();
   for (std::size_t i = 2; i < items.size(); ++i) {
     auto parts = items[i].children();
     if (parts[0].is_symbol(":method")) {
       if (parts.size() < 2) missing(items[i], "a method name");
       method(items[i], parts);
-    } else if (parts[0].is_symbol(":action")) {
-      action(items[i], parts);
     }
   }
 }

@@ -369,6 +369,48 @@ TEST(HddlCompetitionShapes, HtnParametersWithNoBindingLeaveNoPlan) {
   EXPECT_TRUE(plan_with_hddl_defaults(*l).plans.empty());
 }
 
+// A method that names its camera only in its subtasks, as the competition's Satellite
+// does: which camera can see the target is fixed (no action changes `can-see`), while
+// `on` is what the first subtask makes true.
+const char* kCameras = R"((define (domain cameras) (:requirements :typing)
+  (:types camera target)
+  (:predicates (can-see ?c - camera ?t - target) (on ?c - camera) (shot ?t - target))
+  (:task shoot :parameters (?t - target))
+  (:method m-shoot :parameters (?t - target ?c - camera) :task (shoot ?t)
+    :ordered-subtasks (and (switch-on ?c) (snap ?c ?t)))
+  (:action switch-on :parameters (?c - camera) :effect (on ?c))
+  (:action snap :parameters (?c - camera ?t - target) :precondition (and (on ?c) (can-see ?c ?t)) :effect (shot ?t))))";
+
+std::string cameras_problem(int cameras, const std::string& seeing) {
+  std::string objects;
+  for (int k = 1; k <= cameras; ++k) objects += " c" + std::to_string(k);
+  std::string init;
+  std::istringstream in(seeing);
+  for (std::string c; in >> c;) init += " (can-see " + c + " t)";
+  return "(define (problem p) (:domain cameras) (:objects" + objects + " - camera t - target) (:htn :subtasks (shoot t)) (:init" + init + "))";
+}
+
+TEST(HddlStaticPreconditions, ASubtaskOnlyParameterIsBoundByTheActionsFixedPrecondition) {
+  // The camera that can see the target is tried first, however many others there are:
+  // the search does the same work with 3 cameras as with 40.
+  auto few = load_text(kCameras, cameras_problem(3, "c3"));
+  auto many = load_text(kCameras, cameras_problem(40, "c40"));
+  auto rf = plan_with_hddl_defaults(*few), rm = plan_with_hddl_defaults(*many);
+  ASSERT_EQ(rf.plans.size(), 1u);
+  ASSERT_EQ(rm.plans.size(), 1u);
+  EXPECT_EQ(actions(few->model, rf.plans[0]), "(!switch-on c3)\n(!snap c3 t)\n");
+  EXPECT_EQ(actions(many->model, rm.plans[0]), "(!switch-on c40)\n(!snap c40 t)\n");
+  EXPECT_EQ(rf.stats.nodes, rm.stats.nodes);
+  expect_ipc_valid(*many, rm.plans[0]);
+}
+
+TEST(HddlStaticPreconditions, NoPlanIsLostAndAChangedPredicateIsNotPulledUp) {
+  // Two cameras see the target: two plans. `(on ?c)` holds only after switch-on, so it
+  // must stay at the action (pulled up to the method it would leave no plan).
+  auto l = load_text(kCameras, cameras_problem(5, "c2 c4"));
+  EXPECT_EQ(all_plans(*l), (std::set<std::string>{"(!switch-on c2)\n(!snap c2 t)\n", "(!switch-on c4)\n(!snap c4 t)\n"}));
+}
+
 // ---- the competition's plan format --------------------------------------------------------
 TEST(HddlIpc, WritesTheCompetitionFormat) {
   auto l = load(kSource / "examples/hddl/errands/domain.hddl", kSource / "examples/hddl/errands/problem.hddl");
