@@ -817,13 +817,19 @@ private:
   // among the subtasks whose predicate no action changes holds when the method is
   // applied exactly when it holds at that action, so it joins the method's
   // precondition: it binds those parameters from the state instead, and cuts only
-  // decompositions whose action could never apply. (HyperTensioN's pullup does more.)
+  // decompositions whose action could never apply. The action a method does first
+  // (the first of an ordered network, or its only subtask) runs in the state the
+  // method's precondition is read in, so all of its precondition atoms join, changed
+  // predicates too. (HyperTensioN's pullup extension does the same and more.)
   void pull_up_static_preconditions(const TaskTree& tasks, std::vector<Expr>& conjuncts) {
     const auto& d = model_.domain;
     std::unordered_set<TermId> present;
     for (const auto& c : conjuncts)
       if (c.kind == ExprKind::ATOM) present.insert(c.term);
-    for (const auto& t : tasks.children) {
+    const bool first_runs_first = tasks.children.size() == 1 || (tasks.ordered && !tasks.partial());
+    for (std::size_t k = 0; k < tasks.children.size(); ++k) {
+      const TaskTree& t = tasks.children[k];
+      const bool runs_first = k == 0 && first_runs_first;
       if (!t.is_atom) continue;
       auto ops = d.operators_by_name.find(t.name);
       if (ops == d.operators_by_name.end()) continue;
@@ -833,10 +839,10 @@ private:
         const std::vector<TermId> head = terms_.elements(op.head);
         if (head.size() != args.size()) continue;
         std::unordered_map<uint32_t, TermId> binding;
-        for (std::size_t k = 1; k < head.size(); ++k)
-          if (terms_.kind(head[k]) == TermKind::VAR) binding.emplace(terms_.node(head[k]).a, args[k]);
+        for (std::size_t i = 1; i < head.size(); ++i)
+          if (terms_.kind(head[i]) == TermKind::VAR) binding.emplace(terms_.node(head[i]).a, args[i]);
         auto pull = [&](const Expr& e) {
-          if (e.kind != ExprKind::ATOM || changed_predicates_.count(e.pred)) return;
+          if (e.kind != ExprKind::ATOM || (!runs_first && changed_predicates_.count(e.pred))) return;
           TermId atom = 0;
           if (!substitute(e.term, binding, atom) || !present.insert(atom).second) return;
           Expr pulled = e;

@@ -411,6 +411,33 @@ TEST(HddlStaticPreconditions, NoPlanIsLostAndAChangedPredicateIsNotPulledUp) {
   EXPECT_EQ(all_plans(*l), (std::set<std::string>{"(!switch-on c2)\n(!snap c2 t)\n", "(!switch-on c4)\n(!snap c4 t)\n"}));
 }
 
+// The first action of an ordered method runs in the state its precondition is read
+// in: its precondition on `on`, which actions change, binds the lamp (Towers' move).
+const char* kLamps = R"((define (domain lamps) (:requirements :typing :negative-preconditions)
+  (:types lamp)
+  (:predicates (on ?l - lamp) (logged ?l - lamp))
+  (:task turn-one-off :parameters ())
+  (:method m-off :parameters (?l - lamp) :task (turn-one-off) :ordered-subtasks (and (switch-off ?l) (note ?l)))
+  (:action switch-off :parameters (?l - lamp) :precondition (on ?l) :effect (not (on ?l)))
+  (:action note :parameters (?l - lamp) :precondition (not (on ?l)) :effect (logged ?l))))";
+
+std::string lamps_problem(int lamps) {
+  std::string objects;
+  for (int k = 1; k <= lamps; ++k) objects += " l" + std::to_string(k);
+  return "(define (problem p) (:domain lamps) (:objects" + objects + " - lamp) (:htn :subtasks (turn-one-off)) (:init (on l" + std::to_string(lamps) + ")))";
+}
+
+TEST(HddlStaticPreconditions, TheFirstActionsWholePreconditionBindsTheMethodsParameters) {
+  auto few = load_text(kLamps, lamps_problem(2));
+  auto many = load_text(kLamps, lamps_problem(30));
+  auto rf = plan_with_hddl_defaults(*few), rm = plan_with_hddl_defaults(*many);
+  ASSERT_EQ(rf.plans.size(), 1u);
+  ASSERT_EQ(rm.plans.size(), 1u);
+  EXPECT_EQ(actions(many->model, rm.plans[0]), "(!switch-off l30)\n(!note l30)\n");
+  EXPECT_EQ(rf.stats.nodes, rm.stats.nodes);
+  expect_ipc_valid(*many, rm.plans[0]);
+}
+
 // ---- the competition's plan format --------------------------------------------------------
 TEST(HddlIpc, WritesTheCompetitionFormat) {
   auto l = load(kSource / "examples/hddl/errands/domain.hddl", kSource / "examples/hddl/errands/problem.hddl");
