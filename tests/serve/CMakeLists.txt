@@ -23,7 +23,9 @@ if(CHOP_NPM AND CHOP_NODE)
   add_test(NAME serve.page
     COMMAND sh -c "${CHOP_NPM} ci --prefer-offline --no-audit --no-fund --loglevel=error && ${CHOP_NODE} page_test.js"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
-  set_tests_properties(serve.page PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_SCREENSHOT=${PROJECT_BINARY_DIR}/serve-page.png" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(serve.page PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_SCREENSHOT=${PROJECT_BINARY_DIR}/serve-page.png" SKIP_RETURN_CODE 77 TIMEOUT 300
+    # Alone: Chromium beside the ROS tests' roscore on two cores made its waits time out.
+    RUN_SERIAL TRUE)
 else()
   add_test(NAME serve.page COMMAND sh -c "echo 'skipped: node and npm are needed'; test \"$CI\" != true && exit 77")
   set_tests_properties(serve.page PROPERTIES SKIP_RETURN_CODE 77)

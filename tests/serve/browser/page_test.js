@@ -65,8 +65,11 @@ async function main() {
   });
   const checks = [];
   const check = (ok, what) => { checks.push([ok, what]); console.log((ok ? "ok: " : "FAILED: ") + what); };
+  let step = "the steps before the cancel";  // said when a wait times out
+  let pageRef = null;
   try {
     const page = await browser.newPage();
+    pageRef = page;
     await page.setViewport({ width: 1400, height: 1000 });
     const external = [];
     page.on("request", r => { if (!r.url().startsWith(server.url)) external.push(r.url()); });
@@ -116,24 +119,29 @@ async function main() {
     const bars = await page.$$eval("svg rect.action", rs => new Set(rs.map(r => r.getAttribute("fill"))).size);
     check(bars >= 3, "actions are drawn in their categories' colours (" + bars + " colours)");
     // Cancel a request with its button.
+    step = "adding (open_tv tv) through the form";
     await choose("open_tv");
     await page.type("#task-args", "tv");
     robotOn = false;
     await sleep(400);
     await page.click("#submit");
-    await page.waitForSelector("#queue tr[data-request='3'] button.cancel");
+    step = "waiting for request 3's cancel button";
+    await page.waitForSelector("#queue tr[data-request='3'] button.cancel", { timeout: 60000 });
     // The queue is redrawn on every event: find and click the button in one step.
     await page.$eval("#queue tr[data-request='3'] button.cancel", b => b.click());
-    await page.waitForFunction(() => document.querySelector("#queue tr[data-request='3']").dataset.status === "cancelled");
+    step = "waiting for request 3 to show cancelled";
+    await page.waitForFunction(() => document.querySelector("#queue tr[data-request='3']").dataset.status === "cancelled", { timeout: 60000 });
     check((await api("GET", "/requests/3")).json.status === "cancelled", "the cancel button cancels the request");
     robotOn = true;
+    step = "waiting for the cleaning to be done";
     await page.waitForFunction(() => document.querySelector("#queue tr[data-request='0']").dataset.status === "done", { timeout: 60000 });
     await sleep(300);
     check(external.length === 0, "the page loads nothing from elsewhere" + (external.length ? ": " + external.join(" ") : ""));
     await page.screenshot({ path: endShot, fullPage: true });
     console.log("screenshot of the end: " + endShot);
   } catch (e) {
-    check(false, "the page did what a person expects: " + e.message);
+    const queue = await pageRef?.$eval("#queue", q => q.innerText).catch(() => "?");
+    check(false, "the page did what a person expects: " + e.message + " (" + step + "); the queue: " + queue);
   } finally {
     robotStopped = true;
     await robot.catch(() => {});
