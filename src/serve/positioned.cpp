@@ -35,4 +35,13 @@ void throw_at(const std::string& file, const std::string& text, std::size_t offs
   throw Error(diagnostic_at(file, text, offset, message));
 }
 
+Diagnostic call_error(const std::string& message) {
+  Diagnostic d;
+  d.severity = "error";
+  d.file = "request";
+  d.message = message;
+  d.rendered = "error: " + message + "\n";
+  return d;
+}
+
 }  // namespace chop::serve

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <thread>
 
+#include "serve/positioned.h"
 #include "serve/service.h"
 
 namespace chop::serve {
@@ -62,15 +63,6 @@ std::string random_hex(std::size_t bytes) {
     out += digits[c & 15];
   }
   return out;
-}
-
-Diagnostic plain_error(const std::string& message) {
-  Diagnostic d;
-  d.severity = "error";
-  d.file = "request";
-  d.message = message;
-  d.rendered = "error: " + message + "\n";
-  return d;
 }
 
 Call to_call(const httplib::Request& req) {
@@ -236,7 +228,7 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
       --live_streams;
       res.status = 503;
       res.set_header("Retry-After", "5");
-      res.set_content(error_json(plain_error("all " + std::to_string(max_streams) + " /events streams are taken (raise --threads)")), "application/json");
+      res.set_content(error_json(call_error("all " + std::to_string(max_streams) + " /events streams are taken (raise --threads)")), "application/json");
       return;
     }
     stream_events(service, req, res, std::make_shared<StreamSlot>(live_streams));
@@ -255,7 +247,7 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
     std::string message = res.status == 413 ? "the body is larger than 1 MiB"
                           : res.status == 400 ? "the request could not be read (a POST with no body needs 'Content-Length: 0')"
                                               : "the request could not be read (HTTP " + std::to_string(res.status) + ")";
-    res.set_content(error_json(plain_error(message)), "application/json");
+    res.set_content(error_json(call_error(message)), "application/json");
   });
 
   int port = options.port;

@@ -37,22 +37,13 @@ json action_object(const Action& a, double lease_end) {
           {"start", a.start}, {"lease_end", lease_end}};
 }
 
-Diagnostic plain(const std::string& message) {
-  Diagnostic d;
-  d.severity = "error";
-  d.file = "request";
-  d.message = message;
-  d.rendered = "error: " + message + "\n";
-  return d;
-}
-
 Reply error_reply(int status, const Diagnostic& d) {
   Reply r;
   r.status = status;
   r.body = error_json(d);
   return r;
 }
-Reply error_reply(int status, const std::string& message) { return error_reply(status, plain(message)); }
+Reply error_reply(int status, const std::string& message) { return error_reply(status, call_error(message)); }
 
 Reply json_reply(int status, const json& j) {
   Reply r;
@@ -167,7 +158,7 @@ std::optional<Reply> read_atoms(const Call& call, const json& j, const char* fie
 // 410: the request finished long enough ago to have left the working set. The body
 // is an error, with the id and "status": "retired" for a program to tell it from 404.
 Reply retired_reply(uint32_t id, const StateError& e) {
-  json j = json::parse(error_json(plain(e.what())));
+  json j = json::parse(error_json(call_error(e.what())));
   j["id"] = id;
   j["status"] = "retired";
   return json_reply(410, j);

@@ -18,7 +18,7 @@ import sys
 import threading
 import time
 
-from serve_support import TOOL, Server, home_args, tempdir
+from serve_support import report, TOOL, Server, home_args, tempdir
 
 KILLS = int(os.environ.get("CHOP_CONCURRENT_KILLS", "60"))
 CLIENTS = 8
@@ -149,10 +149,7 @@ def main():
           f"{len(acked)} requests and {len(outcomes)} outcomes acknowledged, {len(lines)} journal lines; "
           f"lost {len(lost_requests) + len(lost_outcomes)}, applied twice {max(0, twice_requests) + len(twice_keys)}; "
           f"{time.time() - t0:.1f} s", flush=True)
-    for f in failures:
-        print("FAIL: " + f)
-    print(f"{0 if failures else 1} passed, {1 if failures else 0} failed")
-    return 1 if failures else 0
+    return report(failures)
 
 
 if __name__ == "__main__":

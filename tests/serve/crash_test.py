@@ -17,7 +17,7 @@ import sys
 import threading
 import time
 
-from serve_support import Server, tempdir
+from serve_support import report, Server, tempdir
 
 KILLS = int(os.environ.get("CHOP_CRASH_KILLS", "200"))
 SEED = int(os.environ.get("CHOP_CRASH_SEED", "12"))
@@ -191,10 +191,7 @@ def main():
           f"({crashed.schedule['done']} done, {crashed.schedule['impossible']} impossible, {crashed.schedule['cancelled']} cancelled) "
           f"{'equal to' if outcome(crashed.schedule['rows']) == outcome(calm.schedule['rows']) else 'DIFFERENT from'} the run without crashes; "
           f"{time.time() - t0:.1f} s", flush=True)
-    for f in failures:
-        print("FAIL: " + f)
-    print(f"{0 if failures else 1} passed, {1 if failures else 0} failed")
-    return 1 if failures else 0
+    return report(failures)
 
 
 if __name__ == "__main__":

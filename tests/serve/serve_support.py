@@ -164,6 +164,14 @@ def skip(why):
     sys.exit(1 if os.environ.get("CI") == "true" else 77)
 
 
+def report(failures):
+    """Prints each failure and the closing count; the script's exit status."""
+    for f in failures:
+        print("FAIL: " + f)
+    print(f"{0 if failures else 1} passed, {1 if failures else 0} failed")
+    return 1 if failures else 0
+
+
 def journal_lines(path):
     """The journal's lines, parsed: up to the zero bytes that a running (or killed) server
     keeps written ahead of its last line."""
