@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   }
   chop_bench::Rng rng(static_cast<std::uint64_t>(seed));
   std::vector<std::string> blocks;
-  for (long i = 1; i <= n; ++i) blocks.push_back("b" + std::to_string(i));
+  // (not "b" + to_string(i): g++ 12 -O3 reports a false -Wrestrict there)
+  for (long i = 1; i <= n; ++i) blocks.push_back(std::string(1, 'b').append(std::to_string(i)));
   const auto initial = chop_bench::random_towers(blocks, rng);
   const auto goal = chop_bench::random_towers(blocks, rng);
 
