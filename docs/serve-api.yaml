@@ -6,12 +6,17 @@ info:
     The executive of chop, live: people (or programs) send requests, the robot's skills
     claim actions and report them done or failed, sensors report world changes, and a
     page follows the robot. Every route but GET /health needs `Authorization: Bearer
-    TOKEN` (or the page's cookie). Times are seconds on the server's clock, which goes on
+    TOKEN` (or the page's cookie). Each token is one credential with a role (robot,
+    caregiver, viewer, admin); `x-roles` on each operation lists the roles that may call
+    it, and any other role gets 403 with the `Forbidden` body naming them; an unknown
+    token, or none, gets 401. Times are seconds on the server's clock, which goes on
     from the journal's last time across restarts. Calls that change state may carry an
     `Idempotency-Key` header: a retried call with the same key is answered 200 with
     `Idempotent-Replayed: true` and not applied again. See docs/serve.md.
 servers:
   - url: http://127.0.0.1:8080
+  - url: https://127.0.0.1:8080
+    description: with --tls-cert and --tls-key
 security:
   - bearer: []
 paths:
@@ -24,6 +29,7 @@ paths:
   /requests:
     post:
       summary: A request arrives
+      x-roles: [caregiver, admin]
       parameters: [{$ref: "#/components/parameters/IdempotencyKey"}]
       requestBody:
         required: true
@@ -35,6 +41,7 @@ paths:
         "200": {description: a retry of an accepted call (same Idempotency-Key), content: {application/json: {schema: {$ref: "#/components/schemas/Submitted"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
@@ -43,43 +50,53 @@ paths:
         The working set, in arrival order: every unfinished request and the most recently
         finished ones (chop serve --keep-finished, default 1,000); older finished requests
         are retired (counted in `retired`, and in GET /schedule's totals)
+      x-roles: [caregiver, viewer, admin]
       responses:
         "200": {description: the requests, content: {application/json: {schema: {$ref: "#/components/schemas/RequestList"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /requests/{id}:
     parameters: [{name: id, in: path, required: true, schema: {type: integer, minimum: 0}}]
     get:
       summary: One request
+      x-roles: [caregiver, viewer, admin]
       responses:
         "200": {description: the request, content: {application/json: {schema: {$ref: "#/components/schemas/Request"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "404": {description: no request was ever given this id, content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "410": {$ref: "#/components/responses/Retired"}
     delete:
       summary: Cancel a request that has not finished
+      x-roles: [caregiver, admin]
       parameters: [{$ref: "#/components/parameters/IdempotencyKey"}]
       responses:
         "200": {description: cancelled, content: {application/json: {schema: {$ref: "#/components/schemas/Submitted"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "410": {$ref: "#/components/responses/Retired"}
   /actions/next:
     post:
       summary: The action the robot must run now (the same one again while it runs)
+      x-roles: [robot, admin]
       responses:
         "200": {description: the action, leased until lease_end, content: {application/json: {schema: {$ref: "#/components/schemas/Action"}}}}
         "204": {description: nothing to do}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /actions/{id}/done:
     parameters:
       - {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
       - {$ref: "#/components/parameters/IdempotencyKey"}
     post:
       summary: The action finished as planned
+      x-roles: [robot, admin]
       responses:
         "200": {description: recorded, content: {application/json: {schema: {$ref: "#/components/schemas/Reported"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
   /actions/{id}/failed:
@@ -88,6 +105,7 @@ paths:
       - {$ref: "#/components/parameters/IdempotencyKey"}
     post:
       summary: The action failed; its effects do not hold, the changes do
+      x-roles: [robot, admin]
       requestBody:
         required: false
         content:
@@ -97,6 +115,7 @@ paths:
         "200": {description: recorded; the executive replans, content: {application/json: {schema: {$ref: "#/components/schemas/Reported"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
@@ -104,6 +123,7 @@ paths:
   /world:
     post:
       summary: The sensors saw the world change
+      x-roles: [robot, caregiver, admin]
       parameters: [{$ref: "#/components/parameters/IdempotencyKey"}]
       requestBody:
         required: true
@@ -114,6 +134,7 @@ paths:
         "200": {description: accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Accepted"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
   /plan:
@@ -121,50 +142,115 @@ paths:
       summary: >
         The current plan: its remaining steps in order (the running action first), and its
         decomposition, part by part, each a plan as `chop plan --format json` writes it
+      x-roles: [caregiver, viewer, admin]
       responses:
         "200": {description: the plan, content: {application/json: {schema: {$ref: "#/components/schemas/Plan"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /schedule:
     get:
       summary: >
         The working set's requests with their times (unfinished ones forecast from the plan),
         and totals over every request since the journal began, retired ones included
+      x-roles: [caregiver, viewer, admin]
       responses:
         "200": {description: the schedule, content: {application/json: {schema: {$ref: "#/components/schemas/Schedule"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /task-kinds:
     get:
       summary: The tasks a request may name, with their categories
+      x-roles: [caregiver, viewer, admin]
       responses:
         "200": {description: the kinds, content: {application/json: {schema: {$ref: "#/components/schemas/TaskKinds"}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /events:
     get:
       summary: Server-sent events, one per line of the executive's log (data is an Event)
+      x-roles: [caregiver, viewer, admin]
       parameters:
         - {name: token, in: query, required: false, schema: {type: string}, description: for EventSource, which cannot send headers}
         - {name: after, in: query, required: false, schema: {type: integer}, description: resume after this seq (or Last-Event-ID)}
       responses:
         "200": {description: the stream, content: {text/event-stream: {schema: {type: string}}}}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
         "503": {description: "every stream place is taken (the worker threads less those kept for calls; see --threads); Retry-After says when to try again", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
   /:
     get:
-      summary: The live page (HTML); ?token=... sets an HttpOnly SameSite=Strict cookie and redirects to /
+      summary: >
+        The live page (HTML); ?token=... sets an HttpOnly SameSite=Strict cookie (Secure over
+        HTTPS) and redirects to /. The page shows who is signed in and hides what the role
+        may not do (GET /me).
       security: []
+      x-roles: [caregiver, viewer, admin]
       responses:
         "200": {description: the page, content: {text/html: {schema: {type: string}}}}
         "303": {description: signed in; the cookie is set}
-        "401": {description: the page asking for the token, content: {text/html: {schema: {type: string}}}}
+        "401": {description: the page asking for the token (none, or an unknown one), content: {text/html: {schema: {type: string}}}}
+        "403": {description: "the sign-in page, saying the credential's role (a robot's) may not read the page", content: {text/html: {schema: {type: string}}}}
+  /login:
+    post:
+      summary: The sign-in form's target (body `token=TOKEN`, form-encoded); as GET /?token=
+      security: []
+      x-roles: [caregiver, viewer, admin]
+      requestBody:
+        content:
+          application/x-www-form-urlencoded:
+            schema: {type: object, properties: {token: {type: string}}}
+      responses:
+        "303": {description: signed in; the cookie is set and the reply sends the browser to /}
+        "401": {description: the sign-in page again (no token, or an unknown one), content: {text/html: {schema: {type: string}}}}
+        "403": {description: "the sign-in page, saying the credential's role (a robot's) may not read the page", content: {text/html: {schema: {type: string}}}}
+  /logout:
+    post:
+      summary: Signs out (the page's cookie is cleared) and sends the browser to /
+      security: []
+      responses:
+        "303": {description: signed out}
+  /me:
+    get:
+      summary: Who the token is (role and name) and what it may do; the page hides the rest
+      x-roles: [robot, caregiver, viewer, admin]
+      responses:
+        "200": {description: the caller, content: {application/json: {schema: {$ref: "#/components/schemas/Me"}}}}
+        "401": {$ref: "#/components/responses/Error"}
+  /axis:
+    get:
+      summary: >
+        The labels of a time axis from 0 to `end` seconds, at round steps (1, 2 or 5 times a
+        power of ten, at most 10 intervals): the rule of `chop run --format html`'s axis, for
+        the live page
+      x-roles: [caregiver, viewer, admin]
+      parameters:
+        - {name: end, in: query, required: true, schema: {type: number, minimum: 0, maximum: 1.0e+12}}
+      responses:
+        "200": {description: the labels, content: {application/json: {schema: {$ref: "#/components/schemas/Axis"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
 components:
   securitySchemes:
-    bearer: {type: http, scheme: bearer}
+    bearer:
+      type: http
+      scheme: bearer
+      description: >
+        A token of the tokens file (`--tokens FILE`, lines `ROLE NAME sha256:HEX`) or of
+        `--token-file` (an admin). The page sends the same token as the cookie `chop_token`.
+        Roles: robot (POST /actions/next, /actions/{id}/done|failed for its robot, POST
+        /world), caregiver (submit, cancel, POST /world, every GET), viewer (every GET),
+        admin (everything). With one robot, a robot credential controls that robot whatever
+        its name.
   parameters:
     IdempotencyKey: {name: Idempotency-Key, in: header, required: false, schema: {type: string}}
   responses:
     Error:
       description: refused; nothing changed
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Forbidden:
+      description: the credential is known, but its role may not make this call; `needs` lists the roles that may (x-roles)
+      content: {application/json: {schema: {$ref: "#/components/schemas/Forbidden"}}}
     Retired:
       description: >
         the request finished and left the working set (more than --keep-finished requests
@@ -187,6 +273,34 @@ components:
         line: {type: integer, minimum: 0}
         column: {type: integer, minimum: 0}
         rendered: {type: string, description: "compiler-style: file:line:col: error: message, the line, a caret"}
+    Role: {type: string, enum: [robot, caregiver, viewer, admin]}
+    Forbidden:
+      type: object
+      required: [error, role, name, needs]
+      additionalProperties: false
+      properties:
+        error: {$ref: "#/components/schemas/ErrorDetail"}
+        role: {$ref: "#/components/schemas/Role"}
+        name: {type: string, description: the credential's name}
+        needs: {type: array, items: {$ref: "#/components/schemas/Role"}, description: the roles that may make this call}
+    Me:
+      type: object
+      required: [role, name, may]
+      additionalProperties: false
+      properties:
+        role: {$ref: "#/components/schemas/Role"}
+        name: {type: string}
+        may:
+          type: array
+          items: {type: string, enum: [read, submit, cancel, world, actions]}
+          description: "read: every GET; submit: POST /requests; cancel: DELETE /requests/{id}; world: POST /world; actions: the /actions routes"
+    Axis:
+      type: object
+      required: [end, ticks]
+      additionalProperties: false
+      properties:
+        end: {type: number}
+        ticks: {type: array, items: {type: number}, description: "0, step, 2 step, ... up to end"}
     Retired:
       type: object
       required: [id, status, error]

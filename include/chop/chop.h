@@ -107,6 +107,11 @@ struct PlanResult {
 // The plans as `chop plan` prints them: JSHOP2's text, without its "Time Used" line.
 std::string jshop2_text(const std::vector<Plan>& plans);
 
+// The labels of a time axis from 0 to `end`: 0, step, 2 step, ... up to `end`, the step
+// being the smallest of 1, 2 and 5 times a power of ten that gives at most `at_most`
+// intervals: the axis of `chop run --format html` (and of `chop serve`'s page).
+std::vector<double> axis_ticks(double end, int at_most);
+
 // The priority layer: the requested tasks planned one after another, by category rank,
 // then shorter execution time (or, with OPTIMAL, the order that keeps each category
 // waiting least), as `chop plan --priorities F [--order optimal] [--schedule]` does.

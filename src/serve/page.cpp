@@ -2,15 +2,31 @@
 
 namespace chop::serve {
 
-const std::string& login_page_html() {
-  static const std::string page = R"(<!doctype html>
+namespace {
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::string login_page_html(const std::string& note) {
+  return R"(<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>chop serve: sign in</title>
-<style>body{font:16px system-ui,sans-serif;margin:4em auto;max-width:30em}input{font:inherit;width:100%;margin:.5em 0}</style></head>
-<body><h1>chop serve</h1><p>This robot's page needs its access token: the server printed the path of the file that holds it.</p>
-<form method="post" action="/login"><label>Token <input name="token" type="password" autocomplete="off" autofocus></label>
+<style>body{font:16px system-ui,sans-serif;margin:4em auto;max-width:30em}input{font:inherit;width:100%;margin:.5em 0}#note{color:#c62828}</style></head>
+<body><h1>chop serve</h1><p>This robot's page needs an access token: a viewer's, a caregiver's or an admin's.</p>
+)" + (note.empty() ? std::string() : "<p id=\"note\">" + html_escape(note) + "</p>\n") +
+         R"(<form method="post" action="/login"><label>Token <input name="token" type="password" autocomplete="off" autofocus></label>
 <button type="submit">Open the page</button></form></body></html>
 )";
-  return page;
 }
 
 }  // namespace chop::serve
@@ -27,6 +43,7 @@ const std::string& live_page_html() {
 :root{--emergency:#d62728;--real-time:#1f77b4;--daily:#2ca02c;--other:#7f7f7f}
 body{font:14px system-ui,sans-serif;margin:0;background:#fafafa;color:#222}
 header{background:#263238;color:#fff;padding:.6em 1em;display:flex;gap:2em;align-items:baseline}
+#who{margin-left:auto}[hidden]{display:none!important}
 header h1{font-size:1.2em;margin:0}
 #conn.down{color:#ff8a80}
 main{display:grid;grid-template-columns:minmax(0,3fr) minmax(0,2fr);gap:1em;padding:1em}
@@ -47,7 +64,8 @@ svg text{font:11px system-ui,sans-serif}
 .legend span{margin-right:1em}
 </style></head>
 <body>
-<header><h1>chop serve</h1><span>robot time <b id="clock">0</b> s</span><span id="conn">connecting…</span><span id="counts"></span></header>
+<header><h1>chop serve</h1><span>robot time <b id="clock">0</b> s</span><span id="conn">connecting…</span><span id="counts"></span>
+<span id="who"></span><form id="logout" method="post" action="/logout"><button type="submit">Sign out</button></form></header>
 <main>
 <section id="axis-section"><h2>Time axis</h2>
 <div class="legend"><span>● arrival</span><span>▭ waiting</span><span style="color:var(--emergency)">■ emergency</span><span style="color:var(--real-time)">■ real-time</span><span style="color:var(--daily)">■ daily</span><span>✕ failure</span><span>▼ preemption</span><span>| replan</span></div>
@@ -64,6 +82,11 @@ svg text{font:11px system-ui,sans-serif}
 <script>
 "use strict";
 const state = {requests: [], byId: {}, totals: null, kinds: [], plan: {steps: [], running: null, plans: []}, events: [], now: 0, actions: [], marks: []};
+// Who is signed in (GET /me): what the role may not do is not shown.
+const me = {role: "", name: "", may: []};
+const may = what => me.may.includes(what);
+// The axis labels come from the server (GET /axis), by the rule of chop run's page.
+const ticks = {end: null, values: [], asked: null};
 const open = {};  // request -> the action running for it: {start, text}
 const el = id => document.getElementById(id);
 const esc = s => String(s).replace(/[&<>"']/g, c => ({"&":"&amp;","<":"&lt;",">":"&gt;","\"":"&quot;","'":"&#39;"}[c]));
@@ -114,6 +137,17 @@ function onEvent(e) {
   refreshSoon();
 }
 
+// The labels for an axis to `end` (rounded up to the second, so one answer serves a
+// second of redraws); the axis is redrawn when they come.
+async function askTicks(end) {
+  const want = Math.ceil(end);
+  if (ticks.end === want || ticks.asked === want) return;
+  ticks.asked = want;
+  const r = await api("GET", "/axis?end=" + want);
+  if (r.status === 200) { ticks.end = want; ticks.values = r.json.ticks; drawAxis(); }
+  if (ticks.asked === want) ticks.asked = null;
+}
+
 function drawAxis() {
   const svg = el("axis");
   const rows = state.requests.slice(-60);
@@ -122,10 +156,9 @@ function drawAxis() {
   const end = Math.max(10, state.now, ...state.requests.map(r => r.finish || 0));
   const x = t => label + (width - label - 10) * t / end;
   let s = "";
-  for (let i = 0; i <= 10; i++) {
-    const t = end * i / 10;
-    s += `<line x1="${x(t)}" x2="${x(t)}" y1="${top - 6}" y2="${top + rows.length * rowH}" stroke="#eee"/><text x="${x(t)}" y="${top - 9}" text-anchor="middle" fill="#888">${t.toFixed(0)}</text>`;
-  }
+  askTicks(end);
+  for (const t of ticks.values.filter(t => t <= end))
+    s += `<line x1="${x(t)}" x2="${x(t)}" y1="${top - 6}" y2="${top + rows.length * rowH}" stroke="#eee"/><text class="tick" x="${x(t)}" y="${top - 9}" text-anchor="middle" fill="#888">${t}</text>`;
   for (const m of state.marks) if (m.kind === "replan") s += `<line class="replan" x1="${x(m.time)}" x2="${x(m.time)}" y1="${top - 4}" y2="${top}" stroke="#555"/>`;
   rows.forEach((r, i) => {
     const y = top + i * rowH;
@@ -185,7 +218,7 @@ function draw() {
     <td>${r.category ? `<span class="cat" style="background:${color(r.category)}">${esc(r.category)}</span>` : ""}</td>
     <td class="status status-${r.status}">${r.status}${r.preemptions ? " (preempted " + r.preemptions + "×)" : ""}</td>
     <td>${fmt(r.arrival)}</td><td>${fmt(r.start)}</td><td>${fmt(r.finish)}</td>
-    <td>${r.status === "waiting" || r.status === "running" ? `<button class="cancel" data-request="${r.id}">Cancel</button>` : ""}</td></tr>`).join("");
+    <td>${may("cancel") && (r.status === "waiting" || r.status === "running") ? `<button class="cancel" data-request="${r.id}">Cancel</button>` : ""}</td></tr>`).join("");
   const run = state.plan.running;
   el("running").innerHTML = run ? `Running: <b>${esc(run.action)}</b> for request ${run.request}` : "The robot is idle.";
   el("plan").innerHTML = (state.plan.plans || []).map((part, k) => planTree(part, k === 0)).join("");
@@ -211,6 +244,11 @@ el("add").addEventListener("submit", async ev => {
 });
 
 async function start() {
+  const w = await api("GET", "/me");
+  if (w.status === 200) Object.assign(me, w.json);
+  el("who").textContent = me.role ? `signed in: ${me.name} (${me.role})` : "";
+  el("who").dataset.role = me.role;
+  el("add").hidden = !may("submit");
   const k = await api("GET", "/task-kinds");
   if (k.status === 200) {
     state.kinds = k.json.kinds.slice().sort((a, b) => (a.rank || 99) - (b.rank || 99) || a.name.localeCompare(b.name));

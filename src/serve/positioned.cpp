@@ -4,7 +4,8 @@
 
 namespace chop::serve {
 
-Diagnostic diagnostic_at(const std::string& file, const std::string& text, std::size_t offset, const std::string& message) {
+Diagnostic diagnostic_at(const std::string& file, const std::string& text, std::size_t offset, const std::string& message,
+                         const std::string& severity) {
   offset = std::min(offset, text.size());
   std::size_t line_start = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
   line_start = (line_start == std::string::npos || offset == 0) ? 0 : line_start + 1;
@@ -12,7 +13,7 @@ Diagnostic diagnostic_at(const std::string& file, const std::string& text, std::
   std::size_t line_end = text.find('\n', line_start);
   if (line_end == std::string::npos) line_end = text.size();
   Diagnostic d;
-  d.severity = "error";
+  d.severity = severity;
   d.file = file;
   d.line = static_cast<uint32_t>(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(line_start), '\n'));
   d.column = static_cast<uint32_t>(offset - line_start + 1);
@@ -26,7 +27,7 @@ Diagnostic diagnostic_at(const std::string& file, const std::string& text, std::
   std::string source = text.substr(from, std::min<std::size_t>(line_end - from, 120));
   for (char& c : source)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
-  d.rendered = file + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) + ": error: " + message + "\n  " + source + "\n  " +
+  d.rendered = file + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + severity + ": " + message + "\n  " + source + "\n  " +
                std::string(caret, ' ') + "^\n";
   return d;
 }

@@ -10,7 +10,8 @@
 namespace chop::serve {
 
 // A Diagnostic at a byte offset of `text` (the line and column are counted from it).
-Diagnostic diagnostic_at(const std::string& file, const std::string& text, std::size_t offset, const std::string& message);
+Diagnostic diagnostic_at(const std::string& file, const std::string& text, std::size_t offset, const std::string& message,
+                         const std::string& severity = "error");
 // A Diagnostic without a position, for what is wrong with a call as a whole ("error: ...").
 Diagnostic call_error(const std::string& message);
 [[noreturn]] void throw_at(const std::string& file, const std::string& text, std::size_t offset, const std::string& message);

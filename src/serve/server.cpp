@@ -15,8 +15,10 @@
 #include <fstream>
 #include <thread>
 
+#include "serve/credentials.h"
 #include "serve/positioned.h"
 #include "serve/service.h"
+#include "serve/tls.h"
 
 namespace chop::serve {
 
@@ -52,19 +54,6 @@ private:
   std::atomic<int>& live_;
 };
 
-std::string random_hex(std::size_t bytes) {
-  std::ifstream in("/dev/urandom", std::ios::binary);
-  std::string raw(bytes, '\0');
-  if (!in.read(raw.data(), static_cast<std::streamsize>(bytes))) throw std::runtime_error("cannot read /dev/urandom");
-  static const char* digits = "0123456789abcdef";
-  std::string out;
-  for (unsigned char c : raw) {
-    out += digits[c >> 4];
-    out += digits[c & 15];
-  }
-  return out;
-}
-
 Call to_call(const httplib::Request& req) {
   Call c;
   c.method = req.method;
@@ -75,6 +64,7 @@ Call to_call(const httplib::Request& req) {
   c.cookie = req.get_header_value("Cookie");
   c.idempotency_key = req.get_header_value("Idempotency-Key");
   if (req.has_param("token")) c.query_token = req.get_param_value("token");
+  for (const auto& [k, v] : req.params) c.query.emplace(k, v);
   return c;
 }
 
@@ -137,6 +127,71 @@ std::string load_or_make_token(const std::string& path) {
   return token;
 }
 
+namespace {
+
+// A positioned error as chop prints them (file:line:col: error: ...), else one line.
+void print_error(const Error& e) {
+  const Diagnostic& d = e.diagnostic();
+  if (d.line > 0) std::fputs(d.rendered.c_str(), stderr);
+  else std::fprintf(stderr, "chop serve: error: %s\n", d.message.c_str());
+}
+
+// The credentials of --tokens, and --token-file's token as one admin credential (made
+// when missing; by default, when neither is given, in $XDG_RUNTIME_DIR or /tmp).
+// `token_file` is set to the token file used, if any. Throws chop::Error for a bad
+// tokens file, std::runtime_error for the rest.
+Credentials load_credentials(const ServerOptions& options, std::string& token_file) {
+  Credentials out;
+  if (!options.tokens_file.empty()) {
+    std::vector<Diagnostic> warnings;
+    out = read_tokens_file(options.tokens_file, warnings);
+    for (const Diagnostic& w : warnings) std::fputs(w.rendered.c_str(), stderr);
+  }
+  token_file = options.token_file;
+  if (token_file.empty() && options.tokens_file.empty()) {
+    const char* dir = std::getenv("XDG_RUNTIME_DIR");
+    token_file = std::string(dir && *dir ? dir : "/tmp") + "/chop-serve-" + std::to_string(::getpid()) + ".token";
+  }
+  if (!token_file.empty()) {
+    Credential admin;
+    admin.role = Role::ADMIN;
+    admin.name = "admin";
+    admin.digest = sha256(load_or_make_token(token_file));
+    admin.origin = "--token-file " + token_file;
+    try {
+      out.add(admin);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("the token in '" + token_file + "' is " + e.what());
+    }
+  }
+  if (out.empty())
+    throw std::runtime_error("the tokens file '" + options.tokens_file + "' has no credentials, so nobody could call the server: add one with "
+                             "'chop serve --new-credential ROLE NAME --tokens " + options.tokens_file + "'");
+  return out;
+}
+
+}  // namespace
+
+int print_new_credential(const std::string& role_text, const std::string& name, const std::string& tokens_file) {
+  std::optional<Role> role = role_named(role_text);
+  try {
+    if (!role) throw Error(call_error("expected a role (robot, caregiver, viewer or admin), found '" + role_text.substr(0, 40) + "'"));
+    if (tokens_file.empty()) throw Error(call_error("--new-credential needs --tokens FILE, the tokens file its line is appended to"));
+    NewCredential c = new_credential(*role, name);
+    append_credential(tokens_file, c.line);
+    std::printf("%s\n", c.token.c_str());
+    std::fflush(stdout);
+    std::fprintf(stderr, "chop serve: appended '%s' to %s; the token above is shown only now (the file keeps its SHA-256); "
+                         "a running server reads the file when it starts\n", c.line.c_str(), tokens_file.c_str());
+    return 0;
+  } catch (const Error& e) {
+    print_error(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "chop serve: error: %s\n", e.what());
+  }
+  return 20;
+}
+
 // glibc gives each thread that allocates its own arena (up to 8 per core). The pool's
 // threads each handle a few calls and keep what they freed, so the server's RSS crept up
 // by about 100 bytes a request over 300,000 requests (bench/serve_bench.sh --only memory)
@@ -162,18 +217,20 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
 
-  std::string token_file = options.token_file;
-  if (token_file.empty()) {
-    const char* dir = std::getenv("XDG_RUNTIME_DIR");
-    token_file = std::string(dir && *dir ? dir : "/tmp") + "/chop-serve-" + std::to_string(::getpid()) + ".token";
-  }
   ServiceOptions so;
+  std::string token_file;
+  std::unique_ptr<httplib::Server> server;
   try {
-    so.token = load_or_make_token(token_file);
+    so.credentials = load_credentials(options, token_file);
+    server = options.tls_cert.empty() ? std::make_unique<httplib::Server>() : make_tls_server(options.tls_cert, options.tls_key);
+  } catch (const Error& e) {
+    print_error(e);
+    return 20;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "chop serve: error: %s\n", e.what());
     return 20;
   }
+  so.secure_cookie = !options.tls_cert.empty();
   so.journal = options.journal;
   so.lease_min = options.lease_min;
   so.lease_factor = options.lease_factor;
@@ -196,7 +253,7 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
   const auto started = std::chrono::steady_clock::now();
   service.set_clock([offset, started] { return offset + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); });
 
-  httplib::Server svr;
+  httplib::Server& svr = *server;
   const int threads = std::max(20, options.threads);
   svr.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   svr.set_payload_max_length(MAX_BODY);
@@ -219,9 +276,8 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
   const int max_streams = threads - std::max(16, threads / 4);
   std::atomic<int> live_streams{0};
   svr.Get("/events", [&service, &live_streams, max_streams](const httplib::Request& req, httplib::Response& res) {
-    Call c = to_call(req);
-    if (!service.authorized(c, true)) {
-      send(service.handle(c), res);  // the 401 reply
+    if (auto refused = service.refusal(to_call(req), Permission::READ, true)) {
+      send(*refused, res);  // 401 or 403
       return;
     }
     if (live_streams.fetch_add(1) >= max_streams) {
@@ -261,8 +317,12 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
     std::fprintf(stderr, "chop serve: error: cannot listen on %s:%d\n", options.listen.c_str(), options.port);
     return 30;
   }
-  std::printf("chop serve: listening on http://%s:%d\n", options.listen.c_str(), port);
-  std::printf("chop serve: token in %s\n", token_file.c_str());
+  std::printf("chop serve: listening on %s://%s:%d\n", options.tls_cert.empty() ? "http" : "https", options.listen.c_str(), port);
+  if (!token_file.empty()) std::printf("chop serve: token in %s\n", token_file.c_str());
+  if (!options.tokens_file.empty()) std::printf("chop serve: credentials from %s\n", options.tokens_file.c_str());
+  if (options.tls_cert.empty() && !is_loopback(options.listen))
+    std::fprintf(stderr, "chop serve: warning: listening on %s without TLS (--tls-cert, --tls-key): tokens travel in clear, "
+                         "anyone on the network can read them and act with them\n", options.listen.c_str());
   if (service.replayed() > 0) std::printf("chop serve: replayed %zu journal lines, time goes on from %.3f\n", service.replayed(), offset);
   std::fflush(stdout);
 

@@ -63,14 +63,6 @@ int state_status(const StateError& e) {
   return 500;
 }
 
-bool same_secret(const std::string& given, const std::string& token) {
-  // Constant time in the token's content; its length is no secret.
-  if (token.empty() || given.size() != token.size()) return false;
-  unsigned char diff = 0;
-  for (std::size_t i = 0; i < token.size(); ++i) diff |= static_cast<unsigned char>(given[i] ^ token[i]);
-  return diff == 0;
-}
-
 std::string cookie_value(const std::string& header, const std::string& name) {
   std::size_t pos = 0;
   while (pos < header.size()) {
@@ -164,6 +156,46 @@ Reply retired_reply(uint32_t id, const StateError& e) {
   return json_reply(410, j);
 }
 
+Reply unauthorized_reply() {
+  Reply r = error_reply(401, "missing or unknown token: send 'Authorization: Bearer TOKEN'");
+  r.headers = {{"WWW-Authenticate", "Bearer"}};
+  return r;
+}
+
+std::string roles_text(const std::vector<Role>& roles) {
+  std::string out;
+  for (std::size_t i = 0; i < roles.size(); ++i) out += (i == 0 ? "" : i + 1 == roles.size() ? " or " : ", ") + std::string(role_name(roles[i]));
+  return out;
+}
+
+// 403: the credential is known, its role may not make this call. The body says which
+// roles may, for the caller (a person reading the page, a robot's log) to see.
+Reply forbidden_reply(const Credential& who, const std::vector<Role>& needs, const std::string& message) {
+  json j = json::parse(error_json(call_error(message)));
+  j["role"] = role_name(who.role);
+  j["name"] = who.name;
+  j["needs"] = json::array();
+  for (Role r : needs) j["needs"].push_back(role_name(r));
+  return json_reply(403, j);
+}
+
+std::optional<Reply> forbid(const Credential& who, Permission p) {
+  if (role_may(who.role, p)) return std::nullopt;
+  std::vector<Role> needs = roles_that_may(p);
+  return forbidden_reply(who, needs, "the credential '" + who.name + "' has the role " + role_name(who.role) + "; this call (" + permission_name(p) +
+                                         ") needs the role " + roles_text(needs));
+}
+
+// The action routes: the role, then whether the credential controls the robot whose
+// action it is (`robot`: the one the call or the action names; "" for the sole robot).
+std::optional<Reply> forbid_actions(const Credential& who, const std::string& robot) {
+  if (auto r = forbid(who, Permission::ACTIONS)) return r;
+  // The executive drives one robot: its actions name none, and every robot credential
+  // controls it (controls_robot's sole_robot).
+  if (controls_robot(who, robot, true)) return std::nullopt;
+  return forbidden_reply(who, {Role::ADMIN}, "the credential '" + who.name + "' does not control the robot '" + robot + "'");
+}
+
 }  // namespace
 
 std::string error_json(const Diagnostic& d) {
@@ -211,15 +243,21 @@ double Service::now() {
   return last_time_;
 }
 
-bool Service::authorized(const Call& call, bool allow_query_token) const {
+const Credential* Service::credential_of(const Call& call, bool allow_query_token) const {
   const std::string bearer = "Bearer ";
   if (call.authorization.size() > bearer.size() && call.authorization.compare(0, bearer.size(), bearer) == 0)
-    return same_secret(call.authorization.substr(bearer.size()), options_.token);
+    return options_.credentials.find(call.authorization.substr(bearer.size()));
   if (!call.cookie.empty()) {
     std::string c = cookie_value(call.cookie, "chop_token");
-    if (!c.empty()) return same_secret(c, options_.token);
+    if (!c.empty()) return options_.credentials.find(c);
   }
-  return allow_query_token && same_secret(call.query_token, options_.token);
+  return allow_query_token ? options_.credentials.find(call.query_token) : nullptr;
+}
+
+std::optional<Reply> Service::refusal(const Call& call, Permission p, bool allow_query_token) const {
+  const Credential* who = credential_of(call, allow_query_token);
+  if (!who) return unauthorized_reply();
+  return forbid(*who, p);
 }
 
 Reply Service::handle(const Call& call) {
@@ -243,71 +281,122 @@ Reply Service::route(const Call& call) {
     if (m != "GET") return error_reply(405, "GET /health only");
     return health();
   }
-  if (call.path == "/" || call.path == "/login") {
-    Reply r;
-    r.content_type = "text/html; charset=utf-8";
-    std::string given = call.query_token;
-    if (call.path == "/login" && m == "POST") {
-      std::size_t at = call.body.find("token=");
-      if (at != std::string::npos) given = call.body.substr(at + 6, call.body.find('&', at) - at - 6);
-    } else if (m != "GET") {
-      return error_reply(405, "GET / only");
-    }
-    if (!given.empty() && same_secret(given, options_.token)) {
-      // The token moves from the address into a cookie the page's scripts cannot read.
-      r.status = 303;
-      r.headers = {{"Location", "/"}, {"Set-Cookie", "chop_token=" + options_.token + "; HttpOnly; SameSite=Strict; Path=/"}};
-      return r;
-    }
-    if (call.path == "/" && authorized(call, false)) {
-      r.body = live_page_html();
-      return r;
-    }
-    r.status = 401;
-    r.body = login_page_html();
-    return r;
-  }
-  if (!authorized(call, call.path == "/events" && m == "GET")) {
-    Reply r = error_reply(401, "missing or wrong token: send 'Authorization: Bearer TOKEN'");
-    r.headers = {{"WWW-Authenticate", "Bearer"}};
-    return r;
-  }
+  if (call.path == "/" || call.path == "/login" || call.path == "/logout") return page(call);
+  const Credential* caller = credential_of(call, call.path == "/events" && m == "GET");
+  if (!caller) return unauthorized_reply();
+  const Credential& who = *caller;
   auto method_not_allowed = [&](const char* allowed) {
     Reply r = error_reply(405, std::string("method ") + m.substr(0, 20) + " is not allowed here; allowed: " + allowed);
     r.headers = {{"Allow", allowed}};
     return r;
   };
   if (s.size() == 1 && s[0] == "requests") {
-    if (m == "POST") return submit(call);
-    if (m == "GET") return list_requests();
-    return method_not_allowed("GET, POST");
+    if (m != "POST" && m != "GET") return method_not_allowed("GET, POST");
+    if (auto r = forbid(who, m == "POST" ? Permission::SUBMIT : Permission::READ)) return *r;
+    return m == "POST" ? submit(call) : list_requests();
   }
   if (s.size() == 2 && s[0] == "requests") {
     std::optional<uint64_t> id = parse_id(s[1]);
+    if (m != "GET" && m != "DELETE") return method_not_allowed("GET, DELETE");
+    if (auto r = forbid(who, m == "GET" ? Permission::READ : Permission::CANCEL)) return *r;
     if (!id || *id > UINT32_MAX) return error_reply(404, "no request has id '" + s[1].substr(0, 40) + "'");
     if (m == "GET") return get_request(static_cast<uint32_t>(*id));
-    if (m == "DELETE") return cancel(static_cast<uint32_t>(*id), call);
-    return method_not_allowed("GET, DELETE");
+    return cancel(static_cast<uint32_t>(*id), call);
   }
   if (s.size() == 2 && s[0] == "actions" && s[1] == "next") {
     if (m != "POST") return method_not_allowed("POST");
+    if (auto r = forbid_actions(who, "")) return *r;
     return next_action();
   }
   if (s.size() == 3 && s[0] == "actions" && (s[2] == "done" || s[2] == "failed")) {
     if (m != "POST") return method_not_allowed("POST");
+    if (auto r = forbid_actions(who, "")) return *r;
     std::optional<uint64_t> id = parse_id(s[1]);
     if (!id) return error_reply(404, "no action has id '" + s[1].substr(0, 40) + "'");
     return report(*id, s[2] == "done", call);
   }
   if (s.size() == 1 && s[0] == "world") {
     if (m != "POST") return method_not_allowed("POST");
+    if (auto r = forbid(who, Permission::WORLD)) return *r;
     return world(call);
   }
-  if (s.size() == 1 && (s[0] == "plan" || s[0] == "schedule" || s[0] == "task-kinds")) {
+  if (s.size() == 1 && (s[0] == "plan" || s[0] == "schedule" || s[0] == "task-kinds" || s[0] == "axis")) {
     if (m != "GET") return method_not_allowed("GET");
-    return s[0] == "plan" ? plan() : s[0] == "schedule" ? schedule() : task_kinds();
+    if (auto r = forbid(who, Permission::READ)) return *r;
+    return s[0] == "plan" ? plan() : s[0] == "schedule" ? schedule() : s[0] == "axis" ? axis(call) : task_kinds();
+  }
+  if (call.path == "/me") {
+    if (m != "GET") return method_not_allowed("GET");
+    return me(who);
   }
   return error_reply(404, "no such route: " + m.substr(0, 20) + " " + call.path.substr(0, 200));
+}
+
+// The page and its sign-in. A token given in the address (GET /?token=) or the form
+// (POST /login) moves into a cookie the page's scripts cannot read. A credential whose
+// role cannot read (a robot's) is refused the page: 403, with the sign-in form.
+Reply Service::page(const Call& call) const {
+  const std::string& m = call.method;
+  Reply r;
+  r.content_type = "text/html; charset=utf-8";
+  if (call.path == "/logout") {
+    if (m != "POST") return error_reply(405, "POST /logout only");
+    r.status = 303;
+    r.headers = {{"Location", "/"}, {"Set-Cookie", "chop_token=; HttpOnly; SameSite=Strict; Path=/; Max-Age=0"}};
+    return r;
+  }
+  std::string given = call.query_token;
+  if (call.path == "/login" && m == "POST") {
+    std::size_t at = call.body.find("token=");
+    if (at != std::string::npos) given = call.body.substr(at + 6, call.body.find('&', at) - at - 6);
+  } else if (m != "GET") {
+    return error_reply(405, "GET / only");
+  }
+  const bool signing_in = !given.empty();
+  const Credential* who = signing_in ? options_.credentials.find(given) : call.path == "/" ? credential_of(call, false) : nullptr;
+  if (!who) {
+    r.status = 401;
+    r.body = login_page_html(signing_in ? "This token is not known here." : "");
+    return r;
+  }
+  if (!role_may(who->role, Permission::READ)) {
+    r.status = 403;
+    r.body = login_page_html("The credential '" + who->name + "' has the role " + role_name(who->role) + ": the page needs the role " +
+                             roles_text(roles_that_may(Permission::READ)) + ".");
+    return r;
+  }
+  if (signing_in) {
+    r.status = 303;
+    r.headers = {{"Location", "/"}, {"Set-Cookie", "chop_token=" + given + "; HttpOnly; SameSite=Strict; Path=/" + (options_.secure_cookie ? "; Secure" : "")}};
+    return r;
+  }
+  r.body = live_page_html();
+  return r;
+}
+
+// Who the caller is and what it may do: the page shows it and hides what the role may not.
+Reply Service::me(const Credential& who) const {
+  json may = json::array();
+  for (Permission p : permissions_of(who.role)) may.push_back(permission_name(p));
+  return json_reply(200, {{"role", role_name(who.role)}, {"name", who.name}, {"may", may}});
+}
+
+// The labels of the page's time axis from 0 to ?end=, by the rule of the run page's
+// axis (chop::axis_ticks), so that the two pages tick alike.
+Reply Service::axis(const Call& call) const {
+  auto it = call.query.find("end");
+  const std::string given = it == call.query.end() ? "" : it->second;
+  double end = -1;
+  try {
+    std::size_t used = 0;
+    end = std::stod(given, &used);
+    if (used != given.size()) end = -1;
+  } catch (const std::exception&) {
+    end = -1;
+  }
+  if (!(end >= 0) || !std::isfinite(end) || end > 1e12)
+    return error_reply(400, "expected ?end=SECONDS, a number from 0 to 1e12, found '" + given.substr(0, 40) + "'");
+  return json_reply(200, {{"end", end}, {"ticks", axis_ticks(end, 10)}});
 }
 
 std::optional<Reply> Service::replayed_reply(const std::string& key) const {

@@ -19,12 +19,15 @@
 #include <vector>
 
 #include "chop/executive.h"
+#include "serve/access.h"
+#include "serve/credentials.h"
 #include "serve/journal.h"
 
 namespace chop::serve {
 
 struct ServiceOptions {
-  std::string token;                 // the bearer token every call but GET /health needs
+  Credentials credentials;           // who may call (every route but GET /health needs one)
+  bool secure_cookie = false;        // served over HTTPS: the page's cookie is sent over HTTPS only
   std::string journal;               // empty: no journal
   double lease_min = 30;             // an action's lease: max(lease_min, lease_factor * duration)
   double lease_factor = 3;
@@ -40,6 +43,7 @@ struct Call {
   std::string authorization;    // the Authorization header
   std::string cookie;           // the Cookie header
   std::string query_token;      // ?token=..., accepted for GET / and GET /events only
+  std::map<std::string, std::string> query;  // the query's parameters (?end=14 for /axis)
   std::string idempotency_key;  // the Idempotency-Key header
 };
 
@@ -70,7 +74,13 @@ public:
   // Answers one call. Never throws for bad input; a journal that cannot be written
   // makes it throw std::system_error (the caller stops: the state is no longer durable).
   Reply handle(const Call& call);
-  bool authorized(const Call& call, bool allow_query_token) const;
+  // The credential a call presents (its bearer token, else the page's cookie, else
+  // ?token= when `allow_query_token`), or nullptr for none or an unknown token.
+  const Credential* credential_of(const Call& call, bool allow_query_token) const;
+  // The reply refusing a call that needs `p`: 401 without a known credential, 403 when
+  // its role lacks `p`; nullopt when the call may go on. (The server asks it for
+  // GET /events, which it streams itself.)
+  std::optional<Reply> refusal(const Call& call, Permission p, bool allow_query_token) const;
 
   // Fails the running action when its lease has run out (journaled). Returns the time
   // its lease ends, if one is running.
@@ -83,6 +93,9 @@ public:
 
 private:
   Reply route(const Call& call);
+  Reply page(const Call& call) const;
+  Reply me(const Credential& who) const;
+  Reply axis(const Call& call) const;
   Reply submit(const Call& call);
   Reply cancel(uint32_t id, const Call& call);
   Reply next_action();

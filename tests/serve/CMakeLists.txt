@@ -3,6 +3,12 @@
 # times under concurrent clients); the
 # live page in headless Chromium. Python 3 standard library, python3-yaml and
 # python3-jsonschema; the page test uses node with puppeteer-core.
+# The credentials and the roles' permissions, without the network.
+if(TARGET chop_serve)
+  chop_add_test(serve_credentials_test credentials_test.cpp)
+  target_link_libraries(serve_credentials_test PRIVATE chop::serve)
+endif()
+
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(WARNING "python3 not found: the chop serve tests are not registered")
@@ -10,10 +16,12 @@ if(NOT Python3_Interpreter_FOUND)
 endif()
 set(CHOP_SERVE_TEST_ENV "CHOP_TOOL=$<TARGET_FILE:chop_tool>;CHOP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 add_test(NAME serve.api COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/api_test.py)
+# Credentials and roles (the route x role x token table), the tokens file, HTTPS.
+add_test(NAME serve.access COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/access_test.py)
 add_test(NAME serve.crash COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/crash_test.py)
 # The group commit under SIGKILL: 8 clients submitting at once and a robot, 60 kills.
 add_test(NAME serve.crash_concurrent COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_crash_test.py)
-set_tests_properties(serve.api serve.crash serve.crash_concurrent PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
+set_tests_properties(serve.api serve.access serve.crash serve.crash_concurrent PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
 set_tests_properties(serve.crash serve.crash_concurrent PROPERTIES TIMEOUT 600)
 
 # The live page in headless Chromium (puppeteer-core from tests/serve/browser/package-lock.json).

@@ -4,6 +4,8 @@ import http.client
 import json
 import os
 import re
+import shutil
+import ssl
 import subprocess
 import tempfile
 import time
@@ -20,13 +22,23 @@ def home_args():
 
 
 class Server:
-    """A `chop serve` process on the home example."""
+    """A `chop serve` process on the home example. With `tokens` (a tokens file) and no
+    `token_file`, calls need an explicit token; with `tls` (cert, key), it serves HTTPS and
+    the calls check its certificate against `cert`."""
 
-    def __init__(self, workdir, journal=None, extra=(), token_file=None):
+    def __init__(self, workdir, journal=None, extra=(), token_file=None, tokens=None, tls=None):
         self.workdir = workdir
         self.journal = journal
-        self.token_file = token_file or os.path.join(workdir, "token")
-        args = [TOOL, "serve", *home_args(), "--port", "0", "--token-file", self.token_file, *extra]
+        self.token_file = token_file or (None if tokens else os.path.join(workdir, "token"))
+        args = [TOOL, "serve", *home_args(), "--port", "0", *extra]
+        if self.token_file:
+            args += ["--token-file", self.token_file]
+        if tokens:
+            args += ["--tokens", tokens]
+        self.tls_context = None
+        if tls:
+            args += ["--tls-cert", tls[0], "--tls-key", tls[1]]
+            self.tls_context = ssl.create_default_context(cafile=tls[0])  # verifies: the test's own CA, no blanket trust
         if journal:
             args += ["--journal", journal]
         self.stderr = open(os.path.join(workdir, "server.err"), "ab")
@@ -37,14 +49,21 @@ class Server:
             line = self.proc.stdout.readline().decode()
             if not line:
                 raise RuntimeError("chop serve stopped before listening: " + self.err_text())
-            m = re.match(r"chop serve: listening on http://127\.0\.0\.1:(\d+)", line)
+            m = re.match(r"chop serve: listening on (https?)://([^:]+):(\d+)", line)
             if m:
-                self.port = int(m.group(1))
+                self.scheme, self.port = m.group(1), int(m.group(3))
                 break
         if self.port is None:
             raise RuntimeError("chop serve did not say where it listens")
-        with open(self.token_file) as f:
-            self.token = f.read().strip()
+        self.token = None
+        if self.token_file:
+            with open(self.token_file) as f:
+                self.token = f.read().strip()
+
+    def connection(self, timeout=10):
+        if self.tls_context:
+            return http.client.HTTPSConnection("127.0.0.1", self.port, timeout=timeout, context=self.tls_context)
+        return http.client.HTTPConnection("127.0.0.1", self.port, timeout=timeout)
 
     def err_text(self):
         self.stderr.flush()
@@ -52,8 +71,9 @@ class Server:
             return f.read().decode(errors="replace")
 
     def call(self, method, path, body=None, token=True, headers=None, raw=None, timeout=10):
-        """Returns (status, headers, parsed JSON or text or None)."""
-        conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=timeout)
+        """Returns (status, headers, parsed JSON or text or None). `token`: True for the
+        token file's, a string for that token, None for none."""
+        conn = self.connection(timeout)
         h = dict(headers or {})
         if token is True:
             h["Authorization"] = "Bearer " + self.token
@@ -182,3 +202,22 @@ def journal_lines(path):
 
 def tempdir():
     return tempfile.mkdtemp(prefix="chop-serve-test-")
+
+
+def make_certificate(directory):
+    """A self-signed certificate for 127.0.0.1 made with the openssl tool: (cert, key)."""
+    if not shutil.which("openssl"):
+        skip("the openssl tool is missing (scripts/deps.sh test installs it)")
+    cert, key = os.path.join(directory, "cert.pem"), os.path.join(directory, "key.pem")
+    subprocess.run(["openssl", "req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+                    "-keyout", key, "-out", cert, "-days", "2", "-subj", "/CN=chop serve test",
+                    "-addext", "subjectAltName=IP:127.0.0.1,DNS:localhost"], check=True, capture_output=True)
+    return cert, key
+
+
+def new_credential(tokens, role, name):
+    """`chop serve --new-credential ROLE NAME --tokens FILE`: the token it prints."""
+    r = subprocess.run([TOOL, "serve", "--new-credential", role, name, "--tokens", tokens], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"--new-credential {role} {name}: {r.returncode} {r.stderr}")
+    return r.stdout.strip()

@@ -1,5 +1,6 @@
 // chop serve: the executive, live, behind an HTTP/1.1 server (src/serve). Built on the
 // public executive API (chop/executive.h) alone.
+#include <cstdio>
 #include <memory>
 
 #include "chop/executive.h"
@@ -18,6 +19,7 @@ struct ServeArgs {
   std::string order = "table";
   std::size_t keep_finished = 1000;
   std::vector<std::string> plugins;
+  std::vector<std::string> new_credential;  // ROLE NAME
   CLI::App* app = nullptr;
 };
 
@@ -28,14 +30,26 @@ Command serve_command() {
   Command c;
   c.add = [a](CLI::App& app) {
     a->app = app.add_subcommand("serve", "Run the executive live behind an HTTP server: requests from people, actions to the robot's skills, a live page");
-    a->app->add_option("domain", a->domain, "Domain file (JSHOP2 or HDDL)")->required();
-    a->app->add_option("problem", a->problem, "JSHOP2 problem file: the initial world, and its tasks are the requests at time 0")->required();
-    a->app->add_option("--priorities", a->priorities, "Priority table '(defpriorities ...)'")->required();
+    // Required unless --new-credential (checked in run).
+    a->app->add_option("domain", a->domain, "Domain file (JSHOP2 or HDDL)");
+    a->app->add_option("problem", a->problem, "JSHOP2 problem file: the initial world, and its tasks are the requests at time 0");
+    a->app->add_option("--priorities", a->priorities, "Priority table '(defpriorities ...)'");
     a->app->add_option("--durations", a->durations, "Action durations in seconds '(defdurations name (!operator time)...)'; others last their cost");
     a->app->add_option("--listen", a->server.listen, "Address to listen on")->default_str("127.0.0.1");
     a->app->add_option("--port", a->server.port, "Port; 0 picks a free one (printed)")->default_str("8080");
     a->app->add_option("--journal", a->server.journal, "Append every accepted change to this file before replying; replayed at start");
-    a->app->add_option("--token-file", a->server.token_file, "File with the bearer token; created with a new token (mode 0600) when missing. Default: a new file, printed");
+    a->app->add_option("--token-file", a->server.token_file,
+                       "File with one admin's bearer token; created with a new token (mode 0600) when missing. Default, without --tokens: a new file, printed");
+    a->app->add_option("--tokens", a->server.tokens_file,
+                       "Credentials, one a line 'ROLE NAME sha256:HEX' (ROLE: robot, caregiver, viewer or admin; HEX: the token's SHA-256)");
+    a->app->add_option("--new-credential", a->new_credential,
+                       "Make a credential: append its line to --tokens FILE and print its token (only it) on standard output, then exit")
+        ->expected(2)
+        ->option_text("ROLE NAME");
+    auto* cert = a->app->add_option("--tls-cert", a->server.tls_cert, "PEM certificate (chain): serve HTTPS (with --tls-key)");
+    auto* key = a->app->add_option("--tls-key", a->server.tls_key, "PEM private key of --tls-cert, without a pass phrase");
+    cert->needs(key);
+    key->needs(cert);
     a->app->add_option("--lease-min", a->server.lease_min, "Shortest lease of an action, in seconds")->default_str("30");
     a->app->add_option("--lease-factor", a->server.lease_factor, "An action's lease is this many times its expected duration (at least --lease-min)")->default_str("3");
     a->app->add_option("--threads", a->server.threads, "Connections served at once (at least 20); each live /events stream holds one, and a quarter (at least 16) is kept for calls")->default_str("160");
@@ -53,12 +67,29 @@ Command serve_command() {
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->footer(
         "Routes: POST/GET /requests, GET/DELETE /requests/{id}, POST /actions/next, POST /actions/{id}/done|failed,\n"
-        "POST /world, GET /plan, GET /schedule, GET /task-kinds, GET /events (server-sent events), GET /health, GET / (live page).\n"
-        "Every route but GET /health needs 'Authorization: Bearer TOKEN'. Contract: docs/serve-api.yaml; details: docs/serve.md.\n"
-        "Exit codes: 0 stopped by SIGINT/SIGTERM, 20 input error (files, journal, token), 30 cannot listen, 40 journal write failed.");
+        "POST /world, GET /plan, GET /schedule, GET /task-kinds, GET /events (server-sent events), GET /axis, GET /me,\n"
+        "GET /health, GET / (live page), POST /login, POST /logout.\n"
+        "Every route but GET /health needs 'Authorization: Bearer TOKEN'; a token's role (robot, caregiver, viewer, admin) says\n"
+        "which routes it may call (403 otherwise). Without --tls-cert/--tls-key, an address other than loopback gets a warning:\n"
+        "tokens travel in clear. Contract: docs/serve-api.yaml; details: docs/serve.md.\n"
+        "  chop serve --new-credential robot r1 --tokens FILE    prints a new token, appends 'robot r1 sha256:...' to FILE\n"
+        "Exit codes: 0 stopped by SIGINT/SIGTERM, 20 input error (files, journal, tokens, TLS files), 30 cannot listen\n"
+        "(or a wrong command line), 40 journal write failed.");
   };
   c.selected = [a] { return a->app->parsed(); };
   c.run = [a]() -> int {
+    if (!a->new_credential.empty()) {
+      if (!a->domain.empty() || !a->problem.empty()) {
+        std::fprintf(stderr, "chop serve: error: --new-credential makes a credential and exits: it takes no DOMAIN or PROBLEM\n");
+        return USAGE_ERROR;
+      }
+      return serve::print_new_credential(a->new_credential[0], a->new_credential[1], a->server.tokens_file);
+    }
+    if (a->domain.empty() || a->problem.empty() || a->priorities.empty()) {
+      std::fprintf(stderr, "chop serve: error: DOMAIN, PROBLEM and --priorities FILE are required (or --new-credential ROLE NAME --tokens FILE)\n"
+                           "Run with --help for more information.\n");
+      return USAGE_ERROR;
+    }
     Executive ex;
     try {
       ex.load_domain_file(a->domain);
