@@ -5,9 +5,12 @@
 //  4. the server's memory (VmRSS) as 100,000 requests are submitted and run to done, at
 //     every tenth of them, with the server's totals (requests, retired, done);
 //  and, with --flush-probe DIR, first the disk's own cost: one fdatasync of one line in a
-//  file like the journal (preallocated), which every acknowledged call waits for.
+//  file like the journal (preallocated), which every acknowledged call waits for; with
+//  --ca FILE, every call goes over HTTPS, the server's certificate checked against FILE;
+//  5. POST /requests from one client, one new connection each (over HTTPS, a TLS
+//     handshake each).
 // Every loop is bounded in count and time; only 127.0.0.1 is used.
-//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory] [--flush-probe DIR]
+//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory] [--flush-probe DIR] [--ca FILE]
 #include <fcntl.h>
 #include <httplib.h>
 #include <unistd.h>
@@ -30,7 +33,19 @@ struct Setup {
   int port = 0;
   std::string token;
   int pid = 0;
+  std::string ca;  // HTTPS, with this CA file; empty: HTTP
 };
+
+// A client of the server, over HTTPS when the setup has a CA file (the certificate is
+// checked against it, never waved through).
+httplib::Client client(const Setup& s) {
+  httplib::Client cli((s.ca.empty() ? "http://127.0.0.1:" : "https://127.0.0.1:") + std::to_string(s.port));
+  if (!s.ca.empty()) {
+    cli.set_ca_cert_path(s.ca.c_str());
+    cli.enable_server_certificate_verification(true);
+  }
+  return cli;
+}
 
 httplib::Headers auth(const Setup& s) { return {{"Authorization", "Bearer " + s.token}}; }
 
@@ -86,7 +101,7 @@ std::vector<double> submit_load(const Setup& s, int clients, int count, double r
   const auto start = Clock::now();
   for (int c = 0; c < clients; ++c)
     threads.emplace_back([&, c] {
-      httplib::Client cli("127.0.0.1", s.port);
+      httplib::Client cli = client(s);
       cli.set_keep_alive(true);
       cli.set_tcp_nodelay(true);  // headers and body go out at once, not 40 ms apart
       const int mine = count / clients;
@@ -121,7 +136,7 @@ int drain(httplib::Client& cli, const Setup& s, int limit) {
 }
 
 void done_to_next(const Setup& s, int open, int rounds) {
-  httplib::Client cli("127.0.0.1", s.port);
+  httplib::Client cli = client(s);
   cli.set_keep_alive(true);
   cli.set_tcp_nodelay(true);
   drain(cli, s, 1'000'000);
@@ -158,6 +173,24 @@ std::string schedule_field(httplib::Client& cli, const Setup& s, const std::stri
   return v.substr(0, v.find_first_of(",}"));
 }
 
+// POST /requests from one client, a new connection (and TLS handshake) each: as curl or
+// a client without keep-alive calls.
+void new_connections(const Setup& s, int count) {
+  std::vector<double> lat;
+  int errors = 0;
+  for (int i = 0; i < count; ++i) {
+    httplib::Client cli = client(s);
+    cli.set_keep_alive(false);
+    cli.set_tcp_nodelay(true);
+    auto t = Clock::now();
+    auto r = cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[i % 2] + "\"}", "application/json");
+    lat.push_back(ms_since(t));
+    if (!r || r->status != 201) ++errors;
+  }
+  std::printf("POST /requests, a new connection each, one client, %zu requests: p50 %.3f ms, p99 %.3f ms, max %.3f ms, %d errors\n", lat.size(),
+              percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0), errors);
+}
+
 void load_tests(const Setup& s, int requests, double rate) {
   int errors = 0;
   auto t0 = Clock::now();
@@ -174,7 +207,7 @@ void load_tests(const Setup& s, int requests, double rate) {
   std::vector<std::thread> streams;
   for (int i = 0; i < 100; ++i)
     streams.emplace_back([&] {
-      httplib::Client cli("127.0.0.1", s.port);
+      httplib::Client cli = client(s);
       cli.set_read_timeout(2, 0);
       while (!stop) {
         cli.Get("/events", auth(s), [&](const char*, std::size_t n) {
@@ -193,12 +226,14 @@ void load_tests(const Setup& s, int requests, double rate) {
   stop = true;
   for (auto& t : streams) t.join();
   std::printf("server RSS after the load tests: %ld KiB\n", rss_kib(s.pid));
+  new_connections(s, 300);
 }
 
 // Requests submitted and run to done, in batches of 100, as a robot would: each action
 // claimed and reported done.
 void memory(const Setup& s, int memory_requests) {
-  httplib::Client cli("127.0.0.1", s.port);
+  if (memory_requests <= 0) return;
+  httplib::Client cli = client(s);
   cli.set_keep_alive(true);
   cli.set_tcp_nodelay(true);
   drain(cli, s, 10'000'000);
@@ -223,7 +258,9 @@ void memory(const Setup& s, int memory_requests) {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory] [--flush-probe DIR]\n");
+    std::fprintf(stderr,
+                 "usage: serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory] [--flush-probe DIR] "
+                 "[--ca FILE]\n");
     return 2;
   }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each figure as soon as it is measured
@@ -242,8 +279,10 @@ int main(int argc, char** argv) {
     if (k == "--memory-requests") memory_requests = std::atoi(argv[i + 1]);
     if (k == "--only") only_memory = std::string(argv[i + 1]) == "memory";
     if (k == "--flush-probe") probe_dir = argv[i + 1];
+    if (k == "--ca") s.ca = argv[i + 1];
   }
   if (!probe_dir.empty()) flush_probe(probe_dir, 300);
+  std::printf("over %s\n", s.ca.empty() ? "HTTP" : "HTTPS (the server's certificate checked against the CA file)");
   std::printf("server RSS at start: %ld KiB\n", rss_kib(s.pid));
   if (!only_memory) load_tests(s, requests, rate);
   memory(s, memory_requests);

@@ -89,8 +89,7 @@ Digest secret_digest(const std::string& file, const std::string& text, const Fie
     throw_at(file, text, f.offset,
              "expected 'sha256:' and the 64 hex digits of the token's SHA-256 (or a token of 16 characters or more), found " + shown(s));
   Diagnostic w = diagnostic_at(file, text, f.offset,
-                               "a token in clear: store its hash ('" + hashed_secret(s).substr(0, 15) +
-                                   "...'; chop serve --new-credential makes credentials so) so that a leaked file does not give it away",
+                               "a token in clear: write its hash '" + hashed_secret(s) + "' in its place, so that a leaked file does not give it away",
                                "warning");
   warnings.push_back(w);
   return sha256(s);

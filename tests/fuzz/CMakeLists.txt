@@ -21,6 +21,8 @@ target_link_options(chop_fuzz_reader PRIVATE ${CHOP_FUZZ_FLAGS})
 add_executable(chop_fuzz_serve
   fuzz_serve.cpp
   ${PROJECT_SOURCE_DIR}/src/serve/positioned.cpp
+  ${PROJECT_SOURCE_DIR}/src/serve/credentials.cpp
+  ${PROJECT_SOURCE_DIR}/src/serve/access.cpp
   ${PROJECT_SOURCE_DIR}/src/serve/journal.cpp
   ${PROJECT_SOURCE_DIR}/src/serve/service.cpp
   ${PROJECT_SOURCE_DIR}/src/serve/page.cpp)
@@ -28,4 +30,5 @@ target_include_directories(chop_fuzz_serve PRIVATE ${PROJECT_SOURCE_DIR}/src ${P
 target_compile_definitions(chop_fuzz_serve PRIVATE CHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(chop_fuzz_serve PRIVATE ${CHOP_FUZZ_FLAGS} -g)
 target_link_options(chop_fuzz_serve PRIVATE ${CHOP_FUZZ_FLAGS})
-target_link_libraries(chop_fuzz_serve PRIVATE chop::chop)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+target_link_libraries(chop_fuzz_serve PRIVATE chop::chop OpenSSL::Crypto)

@@ -26,7 +26,11 @@ struct Fixture {
     o.keep_log = false;
     ex.start(o);
     chop::serve::ServiceOptions so;
-    so.token = "0123456789abcdef0123456789abcdef";
+    chop::serve::Credential admin;
+    admin.role = chop::serve::Role::ADMIN;
+    admin.name = "fuzz";
+    admin.digest = chop::serve::sha256("0123456789abcdef0123456789abcdef");
+    so.credentials.add(admin);
     so.lease_min = 1e9;
     service = std::make_unique<chop::serve::Service>(ex, so);
     double t = 0;
@@ -36,7 +40,8 @@ struct Fixture {
 
 const char* const ROUTES[] = {"/requests", "/requests/0", "/requests/1", "/actions/next", "/actions/1/done",
                               "/actions/1/failed", "/actions/2/failed", "/world", "/plan", "/schedule",
-                              "/task-kinds", "/health", "/", "/login", "/requests/x", "/actions/x/done"};
+                              "/task-kinds", "/health", "/", "/login", "/requests/x", "/actions/x/done",
+                              "/me", "/axis", "/logout"};
 const char* const METHODS[] = {"GET", "POST", "DELETE", "PUT"};
 const char* const TYPES[] = {"application/json", "application/json; charset=utf-8", "text/plain", ""};
 
@@ -63,6 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   chop::serve::Reply r = f->service->handle(c);
   if (r.status < 200 || r.status >= 600 || r.status == 500) std::abort();
   if (r.content_type == "application/json" && !r.body.empty() && !nlohmann::json::accept(r.body)) std::abort();
-  if (!good_token && c.path != "/health" && c.path != "/" && c.path != "/login" && r.status != 401 && r.status != 404) std::abort();
+  if (!good_token && c.path != "/health" && c.path != "/" && c.path != "/login" && c.path != "/logout" && r.status != 401 && r.status != 404)
+    std::abort();
   return 0;
 }

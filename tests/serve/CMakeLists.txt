@@ -18,7 +18,8 @@ set(CHOP_SERVE_TEST_ENV "CHOP_TOOL=$<TARGET_FILE:chop_tool>;CHOP_SOURCE_DIR=${PR
 add_test(NAME serve.api COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/api_test.py)
 # Credentials and roles (the route x role x token table), the tokens file, HTTPS.
 add_test(NAME serve.access COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/access_test.py)
-add_test(NAME serve.crash COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/crash_test.py)
+# Over HTTPS with a robot's and a caregiver's credentials (serve.crash_concurrent runs over HTTP).
+add_test(NAME serve.crash COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/crash_test.py --https)
 # The group commit under SIGKILL: 8 clients submitting at once and a robot, 60 kills.
 add_test(NAME serve.crash_concurrent COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_crash_test.py)
 set_tests_properties(serve.api serve.access serve.crash serve.crash_concurrent PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)

@@ -288,7 +288,8 @@ class TokensFile(unittest.TestCase):
                     "viewer hall " + "b" * 20 + "\n")
         s = Server(d, tokens=path)
         try:
-            self.assertIn(path + ":4:13: warning: a token in clear: store its hash", s.err_text())
+            self.assertIn(path + ":4:13: warning: a token in clear: write its hash 'sha256:" + hashlib.sha256(b"b" * 20).hexdigest() + "' in its place",
+                          s.err_text())
             self.assertEqual(s.call("GET", "/me", token=clear)[2]["name"], "nurse", "a hash line: its token signs in")
             self.assertEqual(s.call("GET", "/me", token="b" * 20)[2]["role"], "viewer", "a token in clear signs in too")
             self.assertEqual(s.call("GET", "/me", token=self.HASH)[0], 401, "the hash itself is no token")

@@ -7,20 +7,48 @@ retries the call it was making, with the same Idempotency-Key, as a robot would.
 Checked: no acknowledged request or outcome is lost (each is in the final state and the
 journal), none is applied twice (one request per submit, at most one outcome per
 action), and the final schedule and the actions run equal those of the run without
-crashes."""
+crashes.
+
+With --https (as CTest runs it) the server serves HTTPS with a certificate the test makes
+(the client checks it against that file) and a tokens file: the robot's calls carry a
+robot's token, the others a caregiver's, as a deployed robot's would."""
 import collections
 import http.client
 import json
 import os
 import random
+import ssl
 import sys
 import threading
 import time
 
-from serve_support import report, Server, tempdir
+from serve_support import make_certificate, new_credential, report, Server, tempdir
 
 KILLS = int(os.environ.get("CHOP_CRASH_KILLS", "200"))
 SEED = int(os.environ.get("CHOP_CRASH_SEED", "12"))
+HTTPS = "--https" in sys.argv[1:]
+
+
+class Access:
+    """How the clients reach the server: over HTTPS with role credentials, or over HTTP
+    with the token file's admin token."""
+
+    def __init__(self):
+        self.dir = tempdir()
+        self.tls = make_certificate(self.dir) if HTTPS else None
+        self.tokens = os.path.join(self.dir, "tokens") if HTTPS else None
+        self.token = {role: new_credential(self.tokens, role, name) for role, name in (("robot", "r1"), ("caregiver", "nurse"))} if HTTPS else {}
+
+    def server(self, workdir, journal):
+        if HTTPS:
+            return Server(workdir, journal=journal, tokens=self.tokens, tls=self.tls)
+        return Server(workdir, journal=journal, token_file=os.path.join(workdir, "token"))
+
+    def token_of(self, role):
+        return self.token[role] if HTTPS else True
+
+
+ACCESS = None
 
 
 def script(rounds):
@@ -55,7 +83,7 @@ class Morning:
         self.calls = 0
 
     def start(self):
-        self.server = Server(self.dir, journal=self.journal, token_file=os.path.join(self.dir, "token"))
+        self.server = ACCESS.server(self.dir, self.journal)
         if self.crash and self.kills < KILLS:  # then the morning ends in peace
             proc = self.server.proc
             self.timer = threading.Timer(self.rng.uniform(0.002, 0.05), proc.kill)
@@ -73,14 +101,19 @@ class Morning:
         self.start()
 
     def call(self, method, path, body=None, key=None):
-        """The call, retried across restarts until the server answers it."""
+        """The call, retried across restarts until the server answers it: the robot's
+        calls with the robot's credential, the rest with the caregiver's."""
+        token = ACCESS.token_of("robot" if path.startswith("/actions/") else "caregiver")
         while True:
             try:
                 self.calls += 1
-                status, _, reply = self.server.call(method, path, body, headers={"Idempotency-Key": key} if key else None, timeout=5)
+                status, _, reply = self.server.call(method, path, body, token=token, headers={"Idempotency-Key": key} if key else None,
+                                                    timeout=5)
                 if status >= 500:
                     raise AssertionError(f"{method} {path}: {status} {reply}")
                 return status, reply
+            except ssl.SSLCertVerificationError:
+                raise  # a certificate the client does not trust is no crash to retry over
             except (ConnectionError, OSError, TimeoutError, http.client.HTTPException):
                 self.restart()
 
@@ -133,6 +166,8 @@ def outcome(rows):
 
 
 def main():
+    global ACCESS
+    ACCESS = Access()
     t0 = time.time()
     rounds = int(os.environ.get("CHOP_CRASH_ROUNDS", "8"))
     calm = Morning(crash=False, rounds=rounds)
@@ -183,7 +218,7 @@ def main():
         failures.append("the actions run differ from the run without crashes")
     if calm.schedule["unfinished"] != 0:
         failures.append("the morning did not finish")
-    print(f"crash test: {crashed.kills} kills (SIGKILL), {crashed.calls} calls; "
+    print(f"crash test{' over HTTPS, robot and caregiver credentials' if HTTPS else ''}: {crashed.kills} kills (SIGKILL), {crashed.calls} calls; "
           f"{len(crashed.acked_requests)} requests and {len(crashed.acked_outcomes)} outcomes acknowledged, "
           f"{len(submits)} submits in the journal; lost {len(lost_requests) + len(lost_outcomes)}, "
           f"applied twice {max(0, twice_requests) + len(twice_keys) + len(twice_outcomes)}; "
