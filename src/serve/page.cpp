@@ -93,13 +93,19 @@ const esc = s => String(s).replace(/[&<>"']/g, c => ({"&":"&amp;","<":"&lt;",">"
 const fmt = t => t === null || t === undefined ? "" : Number(t).toFixed(1);
 const color = cat => ({emergency: "var(--emergency)", "real-time": "var(--real-time)", daily: "var(--daily)"}[cat] || "var(--other)");
 
+// A call of the API; a network failure is status 0 with the browser's reason.
 async function api(method, path, body) {
   const opts = {method, headers: {}};
   if (body !== undefined) { opts.headers["Content-Type"] = "application/json"; opts.body = JSON.stringify(body); }
-  const r = await fetch(path, opts);
-  const text = await r.text();
-  return {status: r.status, json: text ? JSON.parse(text) : null};
+  try {
+    const r = await fetch(path, opts);
+    const text = await r.text();
+    return {status: r.status, json: text && (r.headers.get("Content-Type") || "").startsWith("application/json") ? JSON.parse(text) : null};
+  } catch (e) {
+    return {status: 0, json: null, reason: String(e)};
+  }
 }
+const failure = r => r.json && r.json.error ? r.json.error.rendered : r.status ? "HTTP " + r.status : "no answer: " + r.reason;
 
 async function refresh() {
   const [q, p, t] = await Promise.all([api("GET", "/requests"), api("GET", "/plan"), api("GET", "/schedule")]);
@@ -112,6 +118,7 @@ async function refresh() {
   draw();
 }
 let pending = null;
+let drawnQueue = "";  // the queue's rows as last drawn
 function refreshSoon() { if (!pending) pending = setTimeout(() => { pending = null; refresh(); }, 100); }
 
 function category(r) { const q = state.byId[r]; return q ? q.category : ""; }
@@ -213,12 +220,14 @@ function draw() {
   el("counts").textContent = Object.entries(c).map(([k, v]) => v + " " + k).join(" · ") +
     (t && t.retired ? ` (${t.retired} finished earlier, not in the queue)` : "");
   const body = el("queue").tBodies[0];
-  body.innerHTML = state.requests.slice(-200).reverse().map(r => `<tr data-request="${r.id}" data-status="${r.status}">
+  const rows = state.requests.slice(-200).reverse().map(r => `<tr data-request="${r.id}" data-status="${r.status}">
     <td>${r.id}</td><td>${esc(r.task)}${r.reason ? `<div class="reason">${esc(r.reason)}</div>` : ""}</td>
     <td>${r.category ? `<span class="cat" style="background:${color(r.category)}">${esc(r.category)}</span>` : ""}</td>
     <td class="status status-${r.status}">${r.status}${r.preemptions ? " (preempted " + r.preemptions + "×)" : ""}</td>
     <td>${fmt(r.arrival)}</td><td>${fmt(r.start)}</td><td>${fmt(r.finish)}</td>
     <td>${may("cancel") && (r.status === "waiting" || r.status === "running") ? `<button class="cancel" data-request="${r.id}">Cancel</button>` : ""}</td></tr>`).join("");
+  // Redrawn only when it changed: a click on a cancel button must find the button it pressed.
+  if (rows !== drawnQueue) { body.innerHTML = rows; drawnQueue = rows; }
   const run = state.plan.running;
   el("running").innerHTML = run ? `Running: <b>${esc(run.action)}</b> for request ${run.request}` : "The robot is idle.";
   el("plan").innerHTML = (state.plan.plans || []).map((part, k) => planTree(part, k === 0)).join("");
@@ -228,7 +237,8 @@ function draw() {
 el("queue").addEventListener("click", async ev => {
   const b = ev.target.closest("button.cancel");
   if (!b) return;
-  await api("DELETE", "/requests/" + b.dataset.request);
+  const r = await api("DELETE", "/requests/" + b.dataset.request);
+  el("form-error").textContent = r.status === 200 ? "" : "cancelling request " + b.dataset.request + ": " + failure(r);
   refresh();
 });
 
@@ -238,7 +248,7 @@ el("add").addEventListener("submit", async ev => {
   const args = el("task-args").value.trim();
   const task = "(" + kind.name + (args ? " " + args : "") + ")";
   const r = await api("POST", "/requests", {task});
-  el("form-error").textContent = r.status === 201 ? "" : (r.json && r.json.error ? r.json.error.rendered : "HTTP " + r.status);
+  el("form-error").textContent = r.status === 201 ? "" : failure(r);
   if (r.status === 201) el("task-args").value = "";
   refresh();
 });

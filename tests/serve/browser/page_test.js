@@ -190,8 +190,9 @@ async function main() {
     await page.click("#submit");
     step = "waiting for request 3's cancel button";
     await page.waitForSelector("#queue tr[data-request='3'] button.cancel", { timeout: 60000 });
-    // The queue is redrawn on every event: find and click the button in one step.
-    await page.$eval("#queue tr[data-request='3'] button.cancel", b => b.click());
+    // Find and click the button in one script run: $eval takes two round trips, between
+    // which a redraw of the queue could replace the button it found.
+    await page.evaluate(() => document.querySelector("#queue tr[data-request='3'] button.cancel").click());
     step = "waiting for request 3 to show cancelled";
     await page.waitForFunction(() => document.querySelector("#queue tr[data-request='3']").dataset.status === "cancelled", { timeout: 60000 });
     check((await api("GET", "/requests/3")).json.status === "cancelled", "the cancel button cancels the request");
@@ -243,7 +244,8 @@ async function main() {
     check(/has the role robot/.test(note), "a robot's token is refused the page: " + note);
   } catch (e) {
     const queue = await pageRef?.$eval("#queue", q => q.innerText).catch(() => "?");
-    check(false, "the page did what a person expects: " + e.message + " (" + step + "); the queue: " + queue);
+    const said = await pageRef?.$eval("#form-error", f => f.textContent).catch(() => "?");
+    check(false, "the page did what a person expects: " + e.message + " (" + step + "); the page's error line: '" + said + "'; the queue: " + queue);
   } finally {
     robotStopped = true;
     await robot.catch(() => {});
