@@ -125,6 +125,14 @@ std::variant<json, Reply> read_body(const Call& call, bool optional, const std::
     std::size_t colon = what.find(": ", what.find("column"));
     std::string message = "malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
     return error_reply(400, diagnostic_at(BODY, call.body, e.byte > 0 ? e.byte - 1 : 0, message));
+  } catch (const json::out_of_range& e) {
+    // A number no double holds (1e400): nlohmann quotes it but gives no position.
+    std::string what = e.what();
+    std::size_t open = what.find('\''), close = what.rfind('\'');
+    std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+    std::size_t at = number.empty() ? std::string::npos : call.body.find(number);
+    return error_reply(400, diagnostic_at(BODY, call.body, at == std::string::npos ? 0 : at,
+                                          "malformed JSON: the number " + number.substr(0, 40) + " is out of range"));
   }
   if (!j.is_object()) return error_reply(400, diagnostic_at(BODY, call.body, 0, std::string("expected a JSON object, found ") + j.type_name()));
   for (const auto& [k, v] : j.items())

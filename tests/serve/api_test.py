@@ -180,6 +180,8 @@ class Refusals(ServeCase):
         ("POST", "/requests", b'{"task": "(open_tv tv)", "within": -1}', "application/json", 400,
          'request body:1:26: error: expected "within" to be a number of seconds, 0 or more, found -1'),
         ("POST", "/requests", b'{"task": "(open_tv tv)", "within": "soon"}', "application/json", 400, 'found "soon"'),
+        ("POST", "/requests", b'{"task": "(open_tv tv)", "within": 1e400}', "application/json", 400,
+         "request body:1:36: error: malformed JSON: the number 1e400 is out of range"),
         ("POST", "/world", b'{"add": ["(blocked ?room)"]}', "application/json", 422, "world.add[0]:1:10"),
         ("POST", "/world", b'{"add": "(blocked kitchen)"}', "application/json", 400, "'add' must be an array"),
         ("POST", "/actions/1/failed", b'{"add": [1]}', "application/json", 400, "'add' must be an array of atoms given as strings"),
