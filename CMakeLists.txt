@@ -97,3 +97,6 @@ if(CHOP_BUILD_PYTHON)
 endif()
 
 include(cmake/install.cmake)
+if(CHOP_BUILD_TOOLS)
+  include(cmake/package.cmake)
+endif()

@@ -30,6 +30,13 @@ install(TARGETS chop_python LIBRARY DESTINATION ${CHOP_PYTHON_INSTALL_DIR}/chop)
 foreach(f ${chop_python_files})
   install(FILES chop/${f} DESTINATION ${CHOP_PYTHON_INSTALL_DIR}/chop)
 endforeach()
+# The Debian package python3-chop (cmake/package.cmake) installs into /usr, where Debian's
+# Python reads packaged modules from lib/python3/dist-packages (not the python3.X folder
+# it reads under /usr/local).
+install(TARGETS chop_python LIBRARY DESTINATION lib/python3/dist-packages/chop COMPONENT python EXCLUDE_FROM_ALL)
+foreach(f ${chop_python_files})
+  install(FILES chop/${f} DESTINATION lib/python3/dist-packages/chop COMPONENT python EXCLUDE_FROM_ALL)
+endforeach()
 
 # Not with the sanitizers: a plain python3 cannot import an extension built with them
 # (it would need libasan preloaded into the interpreter).

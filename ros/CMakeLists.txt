@@ -15,6 +15,9 @@ set(BUILD_SHARED_LIBS ON)
 # Only the C++ and Python messages are used.
 set(ENV{ROS_LANG_DISABLE} "genlisp")
 set(CHOP_ROS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Every install rule of the ROS packages, catkin's own too, goes to the Debian package
+# chop-ros (cmake/package.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME ros)
 
 # Not catkin's setup.sh family and .catkin marker at the install prefix's root: chop is
 # installed into ordinary prefixes (/usr/local, a user's folder), not into a ROS workspace.

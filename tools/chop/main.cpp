@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   using namespace chop::tool;
   CLI::App app{"chop: a SHOP2/JSHOP2-compatible HTN planner for service robots"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "chop 0.1.0");
+  app.set_version_flag("--version", "chop " CHOP_VERSION);
   std::vector<Command> commands = all_commands();
   for (auto& c : commands) c.add(app);
   try {
@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return USAGE_ERROR;
+  } catch (const chop::diag::InputError& e) {  // a file an option reads while parsing (serve --config)
+    std::fputs(chop::diag::render(e.diagnostic()).c_str(), stderr);
+    return INPUT_ERROR;
   }
   try {
     for (auto& c : commands)
