@@ -80,6 +80,19 @@ def chop(*args, **kw):
     return run([root_path("usr/bin/chop"), *args], **kw)
 
 
+def elf_files(name):
+    """The ELF programs and libraries that package `name` unpacked into the root."""
+    listing = run(["dpkg-deb", "-c", deb_of(name)], check=True).stdout
+    found = []
+    for line in listing.splitlines():
+        path = root_path(line.split()[-1].lstrip("./"))
+        if os.path.isfile(path) and not os.path.islink(path):
+            with open(path, "rb") as f:
+                if f.read(4) == b"\x7fELF":
+                    found.append(path)
+    return found
+
+
 def subcommands():
     help_text = chop("--help", check=True).stdout
     listing = help_text.split("\nSubcommands:\n", 1)[1]
@@ -92,19 +105,25 @@ class ControlTest(unittest.TestCase):
             self.assertEqual(field(deb_of(name), "Version"), VERSION, name)
             self.assertEqual(field(deb_of(name), "Package"), name)
 
-    def test_depends_names_the_package_of_every_library_chop_links(self):
-        # dpkg-shlibdeps's work: each NEEDED library of the tool is in a package Depends names.
-        depends = {d.strip().split(" ")[0] for d in field(deb_of("chop"), "Depends").split(",")}
-        needed = re.findall(r"NEEDED\s+(\S+)", run(["objdump", "-p", root_path("usr/bin/chop")], check=True).stdout)
-        self.assertIn("libtomlplusplus.so.3", needed)
+    def test_depends_names_the_package_of_every_library_linked(self):
+        # dpkg-shlibdeps's work: each library a program of a package needs (NEEDED) is in
+        # a package its Depends names.
         cache = run(["ldconfig", "-p"], check=True).stdout
-        for lib in needed:
-            path = re.search(rf"^\s+{re.escape(lib)} \(libc6,x86-64\) => (\S+)", cache, re.M)
-            self.assertIsNotNone(path, lib)
-            owner = run(["dpkg", "-S", os.path.realpath(path.group(1))]).stdout.split(":")[0]
-            if not owner:  # /lib is a link to /usr/lib: dpkg knows the path it unpacked
-                owner = run(["dpkg", "-S", path.group(1)], check=True).stdout.split(":")[0]
-            self.assertIn(owner, depends, f"{lib} is in {owner}, which Depends does not name: {sorted(depends)}")
+        needed_by_chop = set()
+        for name in package_names():
+            depends = {d.strip().split(" ")[0] for d in field(deb_of(name), "Depends").split(",") if d.strip()}
+            for program in elf_files(name):
+                needed = re.findall(r"NEEDED\s+(\S+)", run(["objdump", "-p", program], check=True).stdout)
+                if name == "chop":
+                    needed_by_chop |= set(needed)
+                for lib in needed:
+                    path = re.search(rf"^\s+{re.escape(lib)} \(libc6,x86-64\) => (\S+)", cache, re.M)
+                    self.assertIsNotNone(path, f"{program} needs {lib}, which is not installed")
+                    owner = run(["dpkg", "-S", path.group(1)]).stdout.split(":")[0]
+                    if not owner:  # /lib is a link to /usr/lib: dpkg knows the path it unpacked
+                        owner = run(["dpkg", "-S", os.path.realpath(path.group(1))], check=True).stdout.split(":")[0]
+                    self.assertIn(owner, depends, f"{name}: {program} needs {lib} of {owner}, which Depends does not name")
+        self.assertIn("libtomlplusplus.so.3", needed_by_chop)  # chop serve --config reads TOML with it
 
     def test_the_configuration_is_a_conffile(self):
         control = tempfile.mkdtemp(prefix="chop-package-control-")
