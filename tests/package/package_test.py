@@ -109,21 +109,28 @@ class ControlTest(unittest.TestCase):
         # dpkg-shlibdeps's work: each library a program of a package needs (NEEDED) is in
         # a package its Depends names.
         cache = run(["ldconfig", "-p"], check=True).stdout
-        needed_by_chop = set()
+        needs = {}  # (package, program) -> the libraries' paths on this machine
         for name in package_names():
-            depends = {d.strip().split(" ")[0] for d in field(deb_of(name), "Depends").split(",") if d.strip()}
             for program in elf_files(name):
-                needed = re.findall(r"NEEDED\s+(\S+)", run(["objdump", "-p", program], check=True).stdout)
-                if name == "chop":
-                    needed_by_chop |= set(needed)
-                for lib in needed:
+                for lib in re.findall(r"NEEDED\s+(\S+)", run(["objdump", "-p", program], check=True).stdout):
                     path = re.search(rf"^\s+{re.escape(lib)} \(libc6,x86-64\) => (\S+)", cache, re.M)
                     self.assertIsNotNone(path, f"{program} needs {lib}, which is not installed")
-                    owner = run(["dpkg", "-S", path.group(1)]).stdout.split(":")[0]
-                    if not owner:  # /lib is a link to /usr/lib: dpkg knows the path it unpacked
-                        owner = run(["dpkg", "-S", os.path.realpath(path.group(1))], check=True).stdout.split(":")[0]
-                    self.assertIn(owner, depends, f"{name}: {program} needs {lib} of {owner}, which Depends does not name")
-        self.assertIn("libtomlplusplus.so.3", needed_by_chop)  # chop serve --config reads TOML with it
+                    needs.setdefault((name, program), []).append(path.group(1))
+        # One dpkg -S for all (it reads dpkg's whole database); /lib is a link to /usr/lib,
+        # and dpkg knows the path its package unpacked.
+        paths = sorted({p for ps in needs.values() for p in ps} | {os.path.realpath(p) for ps in needs.values() for p in ps})
+        owner = {}
+        for line in run(["dpkg", "-S", *paths]).stdout.splitlines():
+            package, path = line.split(": ", 1)
+            owner[path] = package.split(":")[0]
+        for (name, program), libs in needs.items():
+            depends = {d.strip().split(" ")[0] for d in field(deb_of(name), "Depends").split(",") if d.strip()}
+            for lib in libs:
+                package = owner.get(lib) or owner.get(os.path.realpath(lib))
+                self.assertIsNotNone(package, f"no package has {lib}")
+                self.assertIn(package, depends, f"{name}: {program} needs {lib} of {package}, which Depends does not name")
+        chop_libs = {os.path.basename(p) for (name, _), ps in needs.items() if name == "chop" for p in ps}
+        self.assertIn("libtomlplusplus.so.3", chop_libs)  # chop serve --config reads TOML with it
 
     def test_the_configuration_is_a_conffile(self):
         control = tempfile.mkdtemp(prefix="chop-package-control-")
