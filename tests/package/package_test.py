@@ -295,6 +295,11 @@ class ServiceUnitTest(unittest.TestCase):
             env = dict(os.environ, MANPATH=root_path("usr/share/man") + ":", SYSTEMD_LOG_LEVEL="notice")
             result = run(["systemd-analyze", "verify", copy], env=env)
             self.assertEqual((result.returncode, result.stdout + result.stderr), (0, ""))
+            # systemd's own measure of the hardening: 0 (none exposed) to 10; 1.4 when written.
+            security = run(["systemd-analyze", "security", "--offline=yes", copy], env=env)
+            level = re.search(r"Overall exposure level for chop-serve\.service: ([0-9.]+)", security.stdout)
+            self.assertIsNotNone(level, security.stdout + security.stderr)
+            self.assertLessEqual(float(level.group(1)), 2.0, security.stdout)
         finally:
             shutil.rmtree(work)
 
