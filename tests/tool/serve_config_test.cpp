@@ -98,11 +98,12 @@ const std::map<std::string, KeyCase>& every_key() {
   return cases;
 }
 
-// The options of `chop serve` a config file must be able to set: all but --help and --config.
+// The options of `chop serve` a config file must be able to set: all but --help, --config and
+// those the command marks not configurable (an action rather than a setting).
 std::vector<std::string> serve_keys(CLI::App& serve) {
   std::vector<std::string> keys;
   for (const CLI::Option* option : serve.get_options()) {
-    if (option == serve.get_help_ptr() || option->get_name() == "--config") continue;
+    if (option == serve.get_help_ptr() || option->get_name() == "--config" || !option->get_configurable()) continue;
     keys.push_back(option->get_lnames().empty() ? option->get_name() : option->get_lnames().front());
   }
   return keys;
@@ -147,6 +148,10 @@ TEST_F(ServeConfigTest, AnUnknownKeyIsAnErrorAtTheKey) {
   std::string e = error_of("# chop serve\nport = 8080\n  prot = 8081\n");
   EXPECT_EQ(e.rfind("3:3: error: expected an option of 'chop serve' (domain, problem, priorities, durations, listen, port, ", 0), 0u) << e;
   EXPECT_NE(e.find(", plugin), found key 'prot'\n  " "  prot = 8081\n    ^\n"), std::string::npos) << e;
+  // --config itself is no key: a file does not name another.
+  e = error_of("config = \"other.toml\"\n");
+  EXPECT_EQ(e.rfind("1:1: error: expected an option of 'chop serve' (", 0), 0u) << e;
+  EXPECT_NE(e.find(", plugin), found key 'config'\n"), std::string::npos) << e;
 }
 
 TEST_F(ServeConfigTest, AValueOfTheWrongTypeIsAnErrorAtTheValue) {

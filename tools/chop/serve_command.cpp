@@ -57,7 +57,6 @@ Command serve_command() {
         "POST /world, GET /plan, GET /schedule, GET /task-kinds, GET /events (server-sent events), GET /health, GET / (live page).\n"
         "Every route but GET /health needs 'Authorization: Bearer TOKEN'. Contract: docs/serve-api.yaml; details: docs/serve.md.\n"
         "Exit codes: 0 stopped by SIGINT/SIGTERM, 20 input error (files, journal, token), 30 cannot listen, 40 journal write failed.");
-    add_config_option(*a->app);  // last: every option above is a key of the file
   };
   c.selected = [a] { return a->app->parsed(); };
   c.run = [a]() -> int {
@@ -80,7 +79,7 @@ Command serve_command() {
       return INPUT_ERROR;
     }
   };
-  return c;
+  return with_config_option(std::move(c), "serve");
 }
 
 }  // namespace chop::tool

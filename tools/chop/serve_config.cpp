@@ -5,13 +5,16 @@
 // line is parsed and before it checks required options: an option the command line gave
 // already has results and keeps them (the command line overrides the file); every other
 // key gets its option's results and callback exactly as a flag would, so the option's own
-// type and checks judge the value.
+// type and checks judge the value. The keys are looked up when the file is read, so where
+// `--config` stands among the options does not matter: an option whose callback CLI11
+// already ran had no results, and one it reaches later has run its callback here.
 #include "serve_config.h"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "diag/diagnostic.h"
@@ -181,6 +184,15 @@ void apply_config_file(CLI::App& command, const std::string& path) {
 }
 
 }  // namespace
+
+Command with_config_option(Command command, std::string name) {
+  auto add = std::move(command.add);
+  command.add = [add, name](CLI::App& app) {
+    add(app);
+    add_config_option(*app.get_subcommand(name));
+  };
+  return command;
+}
 
 CLI::Option* add_config_option(CLI::App& command) {
   CLI::App* app = &command;

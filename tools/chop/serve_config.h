@@ -3,10 +3,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "commands.h"
 
 namespace chop::tool {
 
-// Adds `--config FILE` to `command`, after its other options. Each key of the file is the
+// Adds `--config FILE` to `command`. Each key of the file is the
 // long name of one of the command's options without its dashes, or a positional
 // argument's name (`domain = "home.jshop"`, `port = 8080`, `plugin = ["a.so", "b.so"]`).
 // The keys are the command's own option list, so an option added to the command later is a
@@ -14,5 +17,8 @@ namespace chop::tool {
 // overrides its key. A malformed file, an unknown key or a bad value throws
 // diag::InputError positioned in the file.
 CLI::Option* add_config_option(CLI::App& command);
+
+// `command`, whose add() makes the subcommand `name`, with add_config_option() on it.
+Command with_config_option(Command command, std::string name);
 
 }  // namespace chop::tool
