@@ -1,22 +1,21 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, the Debian packages chop needs that are missing.
-#   scripts/deps.sh build   what building chop (and its Debian packages) needs
+#   scripts/deps.sh build   what building chop needs
 #   scripts/deps.sh test    that, plus what the tests need (GoogleTest, Graphviz, Chromium, clang, mold,
 #                           pybind11, Python headers and pytest for the Python module, and
 #                           Debian's ROS 1 for the chop_ros node and its rostest tests)
 set -euo pipefail
-# libtomlplusplus-dev reads chop serve --config; help2man writes the man pages from --help;
-# dpkg-dev (dpkg-shlibdeps) and file let CPack make the Debian packages.
-build_pkgs=(g++ cmake ninja-build pkg-config libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
-  libtomlplusplus-dev help2man dpkg-dev file)
-# lintian checks the Debian packages, systemd's systemd-analyze their service unit, man-db
-# renders their man pages.
-test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev graphviz chromium python3 python3-yaml python3-jsonschema curl nodejs npm clang-14 mold
-  lintian systemd man-db)
+build_pkgs=(g++ cmake ninja-build pkg-config libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev)
+test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev graphviz chromium python3 python3-yaml python3-jsonschema curl nodejs npm clang-14 mold)
 python_pkgs=(pybind11-dev python3-dev python3-pytest)
 ros_pkgs=(ros-core-dev libactionlib-dev libactionlib-msgs-dev python3-rospy python3-actionlib
   python3-actionlib-msgs python3-rostest ros-message-generation catkin ros-std-msgs)
 test_pkgs+=("${python_pkgs[@]}" "${ros_pkgs[@]}")
+# libtomlplusplus-dev reads chop serve --config; help2man writes the man pages from --help;
+# dpkg-dev (dpkg-shlibdeps) and file let CPack make the Debian packages. The tests check
+# them with lintian, systemd's systemd-analyze (the unit) and man-db (the man pages).
+build_pkgs+=(libtomlplusplus-dev help2man dpkg-dev file)
+test_pkgs+=(lintian systemd man-db)
 case "${1:-build}" in
   build) want=("${build_pkgs[@]}") ;;
   test) want=("${build_pkgs[@]}" "${test_pkgs[@]}") ;;
