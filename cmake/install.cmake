@@ -1,9 +1,10 @@
 # Install the library, its public headers and a CMake package so that
 # find_package(chop) and target_link_libraries(app chop::chop) work. The component of each
-# rule is the Debian package that holds it (cmake/package.cmake): dev is libchop-dev,
-# tool is chop.
+# rule is the Debian package that holds it (cmake/package.cmake): dev is libchop-dev, and
+# tool, for the rules that name none (the programs), is chop.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME tool)
 
 install(TARGETS chop chop_warnings EXPORT chopTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
@@ -12,7 +13,7 @@ install(TARGETS chop chop_warnings EXPORT chopTargets
 install(DIRECTORY include/chop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chop/detail COMPONENT dev FILES_MATCHING PATTERN "*.h")
 if(CHOP_BUILD_TOOLS)
-  install(TARGETS chop_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tool)
+  install(TARGETS chop_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(EXPORT chopTargets NAMESPACE chop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chop COMPONENT dev)
 configure_package_config_file(cmake/chopConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/chopConfig.cmake
