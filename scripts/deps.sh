@@ -13,6 +13,11 @@ python_pkgs=(pybind11-dev python3-dev python3-pytest)
 ros_pkgs=(ros-core-dev libactionlib-dev libactionlib-msgs-dev python3-rospy python3-actionlib
   python3-actionlib-msgs python3-rostest ros-message-generation catkin ros-std-msgs)
 test_pkgs+=("${python_pkgs[@]}" "${ros_pkgs[@]}")
+# libtomlplusplus-dev reads chop serve --config; help2man writes the man pages from --help;
+# dpkg-dev (dpkg-shlibdeps) and file let CPack make the Debian packages. The tests check
+# them with lintian, systemd's systemd-analyze (the unit) and man-db (the man pages).
+build_pkgs+=(libtomlplusplus-dev help2man dpkg-dev file)
+test_pkgs+=(lintian systemd man-db)
 case "${1:-build}" in
   build) want=("${build_pkgs[@]}") ;;
   test) want=("${build_pkgs[@]}" "${test_pkgs[@]}") ;;

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "serve/server.h"
+#include "serve_config.h"
 
 namespace chop::tool {
 
@@ -109,7 +110,7 @@ Command serve_command() {
       return INPUT_ERROR;
     }
   };
-  return c;
+  return with_config_option(std::move(c), "serve");
 }
 
 }  // namespace chop::tool
