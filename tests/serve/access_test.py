@@ -313,8 +313,16 @@ class NewCredential(unittest.TestCase):
         self.assertNotIn(token, r.stderr)
         second = new_credential(path, "viewer", "kiosk")
         self.assertNotEqual(second, token)
+        config = os.path.join(d, "serve.toml")
+        with open(config, "w") as f:
+            f.write('domain = "%s"\nproblem = "%s"\npriorities = "%s"\ntokens = "%s"\n' % (*home_args()[:2], home_args()[3], path))
+        r = serve("--config", config, "--new-credential", "caregiver", "nurse")
+        self.assertEqual(r.returncode, 0, "the tokens file from --config: " + r.stderr)
+        self.assertRegex(r.stdout, r"^[0-9a-f]{64}\n$")
         with open(path) as f:
-            self.assertEqual(f.read().splitlines()[0], line, "the first credential is kept")
+            lines = f.read().splitlines()
+        self.assertEqual(lines[0], line, "the first credential is kept")
+        self.assertEqual([x.split()[:2] for x in lines], [["robot", "r1"], ["viewer", "kiosk"], ["caregiver", "nurse"]])
 
     def test_refusals(self):
         d = tempdir()
@@ -322,8 +330,7 @@ class NewCredential(unittest.TestCase):
         for args, code, error in (
                 (["--new-credential", "nurse", "n", "--tokens", path], 20, "expected a role (robot, caregiver, viewer or admin), found 'nurse'"),
                 (["--new-credential", "robot", "r/1", "--tokens", path], 20, "found the character '/' in the name 'r/1'"),
-                (["--new-credential", "robot", "r1"], 20, "--new-credential needs --tokens FILE"),
-                ([*home_args(), "--new-credential", "robot", "r1", "--tokens", path], 30, "takes no DOMAIN or PROBLEM")):
+                (["--new-credential", "robot", "r1"], 20, "--new-credential needs --tokens FILE")):
             with self.subTest(args=args):
                 r = serve(*args)
                 self.assertEqual((r.returncode, r.stdout), (code, ""), r.stderr)
@@ -338,7 +345,7 @@ class NewCredential(unittest.TestCase):
             self.assertEqual(f.read(), "admin a sha256:12\n", "nothing appended to a bad file")
         r = serve("--tokens", path)
         self.assertEqual(r.returncode, 30, "no DOMAIN: a usage error")
-        self.assertIn("DOMAIN, PROBLEM and --priorities FILE are required", r.stderr)
+        self.assertIn("--priorities is required", r.stderr)
 
 
 class Https(unittest.TestCase):

@@ -87,6 +87,9 @@ const std::map<std::string, KeyCase>& every_key() {
       {"port", {"9090", {"9090"}}},
       {"journal", {"\"/var/lib/chop/journal.jsonl\"", {"/var/lib/chop/journal.jsonl"}}},
       {"token-file", {"\"/var/lib/chop/token\"", {"/var/lib/chop/token"}}},
+      {"tokens", {"\"/etc/chop/ward.tokens\"", {"/etc/chop/ward.tokens"}}},
+      {"tls-cert", {"\"/etc/chop/server.pem\"", {"/etc/chop/server.pem"}}},
+      {"tls-key", {"\"/etc/chop/server.key\"", {"/etc/chop/server.key"}}},
       {"lease-min", {"12.5", {"12.5"}}},
       {"lease-factor", {"4", {"4"}}},  // an integer where a number is wanted
       {"threads", {"64", {"64"}}},

@@ -31,10 +31,12 @@ Command serve_command() {
   Command c;
   c.add = [a](CLI::App& app) {
     a->app = app.add_subcommand("serve", "Run the executive live behind an HTTP server: requests from people, actions to the robot's skills, a live page");
-    // Required unless --new-credential (checked in run).
-    a->app->add_option("domain", a->domain, "Domain file (JSHOP2 or HDDL)");
-    a->app->add_option("problem", a->problem, "JSHOP2 problem file: the initial world, and its tasks are the requests at time 0");
-    a->app->add_option("--priorities", a->priorities, "Priority table '(defpriorities ...)'");
+    // Required, but for --new-credential. The positionals are checked once everything is
+    // parsed (below): CLI11 keeps the last words of a command line for required
+    // positionals, which would take NAME from --new-credential ROLE NAME.
+    auto* domain = a->app->add_option("domain", a->domain, "Domain file (JSHOP2 or HDDL); required");
+    auto* problem = a->app->add_option("problem", a->problem, "JSHOP2 problem file: the initial world, and its tasks are the requests at time 0; required");
+    auto* priorities = a->app->add_option("--priorities", a->priorities, "Priority table '(defpriorities ...)'")->required();
     a->app->add_option("--durations", a->durations, "Action durations in seconds '(defdurations name (!operator time)...)'; others last their cost");
     a->app->add_option("--listen", a->server.listen, "Address to listen on")->default_str("127.0.0.1");
     a->app->add_option("--port", a->server.port, "Port; 0 picks a free one (printed)")->default_str("8080");
@@ -44,9 +46,20 @@ Command serve_command() {
     a->app->add_option("--tokens", a->server.tokens_file,
                        "Credentials, one a line 'ROLE NAME sha256:HEX' (ROLE: robot, caregiver, viewer or admin; HEX: the token's SHA-256)");
     a->app->add_option("--new-credential", a->new_credential,
-                       "Make a credential: append its line to --tokens FILE and print its token (only it) on standard output, then exit")
+                       "Make a credential: append its line to --tokens FILE and print its token (only it) on standard output, then exit "
+                       "(serving nothing; the other options are not used)")
         ->expected(2)
-        ->option_text("ROLE NAME");
+        ->option_text("ROLE NAME")
+        ->configurable(false)  // an action, not a setting: no key of --config
+        // Runs while CLI11 parses, before it checks what is required: making a credential
+        // needs no domain, problem or priorities.
+        ->each([priorities](const std::string&) { priorities->required(false); });
+    // After --config's file is applied and CLI11's own checks.
+    a->app->callback([a, domain, problem] {
+      if (!a->new_credential.empty()) return;
+      for (CLI::Option* o : {domain, problem})
+        if (o->count() == 0) throw CLI::RequiredError(o->get_name());
+    });
     auto* cert = a->app->add_option("--tls-cert", a->server.tls_cert, "PEM certificate (chain): serve HTTPS (with --tls-key)");
     auto* key = a->app->add_option("--tls-key", a->server.tls_key, "PEM private key of --tls-cert, without a pass phrase");
     cert->needs(key);
@@ -79,18 +92,8 @@ Command serve_command() {
   };
   c.selected = [a] { return a->app->parsed(); };
   c.run = [a]() -> int {
-    if (!a->new_credential.empty()) {
-      if (!a->domain.empty() || !a->problem.empty()) {
-        std::fprintf(stderr, "chop serve: error: --new-credential makes a credential and exits: it takes no DOMAIN or PROBLEM\n");
-        return USAGE_ERROR;
-      }
-      return serve::print_new_credential(a->new_credential[0], a->new_credential[1], a->server.tokens_file);
-    }
-    if (a->domain.empty() || a->problem.empty() || a->priorities.empty()) {
-      std::fprintf(stderr, "chop serve: error: DOMAIN, PROBLEM and --priorities FILE are required (or --new-credential ROLE NAME --tokens FILE)\n"
-                           "Run with --help for more information.\n");
-      return USAGE_ERROR;
-    }
+    // Only --tokens matters then (from the command line or --config's `tokens`).
+    if (!a->new_credential.empty()) return serve::print_new_credential(a->new_credential[0], a->new_credential[1], a->server.tokens_file);
     Executive ex;
     try {
       ex.load_domain_file(a->domain);
