@@ -29,6 +29,27 @@ else()
 endif()
 option(CHOP_BUILD_ROS "Build the ROS 1 node chop_ros (needs Debian's ROS packages)" ${chop_ros_found})
 
+# The Python module (python/, docs/python.md), when pybind11 and Python's headers are
+# there; Debian's /usr/bin/python3 unless -DPython3_EXECUTABLE says otherwise. Not with
+# the sanitizers: a normal python cannot import an extension built with them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the chop module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET HINTS /usr/lib/cmake/pybind11)
+endif()
+if(Python3_FOUND AND pybind11_FOUND AND NOT CHOP_SANITIZE)
+  set(chop_python_default ON)
+else()
+  set(chop_python_default OFF)
+endif()
+option(CHOP_BUILD_PYTHON "Build the Python module 'chop' (needs pybind11-dev and python3-dev)" ${chop_python_default})
+if(NOT chop_python_default AND NOT CHOP_SANITIZE AND CHOP_BUILD_TESTS AND "$ENV{CI}" STREQUAL "true")
+  message(FATAL_ERROR "CI=true: the Python module cannot be built (scripts/deps.sh test installs pybind11-dev and python3-dev)")
+endif()
+# (Decided before any add_subdirectory: tests/package passes it to its tests.)
+
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 
@@ -73,25 +94,6 @@ if(CHOP_BUILD_ROS)
   add_subdirectory(ros)
 endif()
 
-# The Python module (python/, docs/python.md), when pybind11 and Python's headers are
-# there; Debian's /usr/bin/python3 unless -DPython3_EXECUTABLE says otherwise. Not with
-# the sanitizers: a normal python cannot import an extension built with them.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the chop module is built for")
-endif()
-find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
-if(Python3_FOUND)
-  find_package(pybind11 CONFIG QUIET HINTS /usr/lib/cmake/pybind11)
-endif()
-if(Python3_FOUND AND pybind11_FOUND AND NOT CHOP_SANITIZE)
-  set(chop_python_default ON)
-else()
-  set(chop_python_default OFF)
-endif()
-option(CHOP_BUILD_PYTHON "Build the Python module 'chop' (needs pybind11-dev and python3-dev)" ${chop_python_default})
-if(NOT chop_python_default AND NOT CHOP_SANITIZE AND CHOP_BUILD_TESTS AND "$ENV{CI}" STREQUAL "true")
-  message(FATAL_ERROR "CI=true: the Python module cannot be built (scripts/deps.sh test installs pybind11-dev and python3-dev)")
-endif()
 if(CHOP_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

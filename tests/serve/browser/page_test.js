@@ -210,7 +210,9 @@ async function main() {
     robotOn = false;
     await sleep(300);
     const since = () => (Date.now() - server.started) / 1000;
-    if (since() % 10 < 3 || since() % 10 >= 8) await sleep(((13 - since() % 10) % 10) * 1000);
+    // On a fast machine the run so far may take under 10 s: wait for 13 s then.
+    if (since() < 13) await sleep((13 - since()) * 1000);
+    else if (since() % 10 < 3 || since() % 10 >= 8) await sleep(((13 - since() % 10) % 10) * 1000);
     const changed = since();
     await api("POST", "/world", { delete: ["(blocked kitchen)"] });
     await page.waitForFunction(t => Number(document.querySelector("#clock").textContent) >= t, { timeout: 30000 }, changed - 0.5);
