@@ -14,15 +14,6 @@ namespace chop::exec {
 
 using lang::TermId;
 
-const char* policy_name(Policy p) {
-  switch (p) {
-    case Policy::PRIORITY: return "priority";
-    case Policy::ARRIVAL: return "arrival";
-    case Policy::JSHOP2: return "jshop2";
-  }
-  return "?";
-}
-
 const char* order_name(Order o) { return o == Order::OPTIMAL ? "optimal" : "table"; }
 
 bool parse_order(std::string_view name, Order& out) {
@@ -32,155 +23,18 @@ bool parse_order(std::string_view name, Order& out) {
   return true;
 }
 
-const char* status_name(RequestStatus s) {
-  switch (s) {
-    case RequestStatus::WAITING: return "waiting";
-    case RequestStatus::RUNNING: return "running";
-    case RequestStatus::DONE: return "done";
-    case RequestStatus::IMPOSSIBLE: return "impossible";
-    case RequestStatus::CANCELLED: return "cancelled";
-  }
-  return "?";
-}
-
-const char* log_kind_name(LogKind k) {
-  switch (k) {
-    case LogKind::ARRIVE: return "arrive";
-    case LogKind::REPLAN: return "replan";
-    case LogKind::PREEMPT: return "preempt";
-    case LogKind::START: return "start";
-    case LogKind::FINISH: return "finish";
-    case LogKind::FAIL: return "fail";
-    case LogKind::CHANGE: return "change";
-    case LogKind::DONE: return "done";
-    case LogKind::IMPOSSIBLE: return "impossible";
-    case LogKind::NOTE: return "note";
-    case LogKind::CANCEL: return "cancel";
-  }
-  return "?";
-}
-
 namespace {
-
-lang::TaskTree atom_tree(const lang::TermStore& ts, TermId task, bool immediate) {
-  lang::TaskTree t;
-  t.is_atom = true;
-  t.immediate = immediate;
-  t.task = task;
-  t.name = ts.symbol_of(ts.head(task));
-  t.arity = static_cast<uint32_t>(ts.elements(task).size() - 1);
-  return t;
-}
-
-lang::TaskTree list_tree(bool ordered) {
-  lang::TaskTree t;
-  t.is_atom = false;
-  t.ordered = ordered;
-  return t;
-}
-
-// Times in the log to the millisecond: a live robot's clock gives 19.559927806, which
-// no one reading the log wants.
-std::string fmt_time(double t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", t);
-  std::string s = buf;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
-}
-
-bool finished(RequestStatus s) { return s == RequestStatus::DONE || s == RequestStatus::IMPOSSIBLE || s == RequestStatus::CANCELLED; }
 
 bool is_task_term(const lang::TermStore& ts, TermId t) {
   return ts.kind(t) == lang::TermKind::CONS && ts.kind(ts.head(t)) == lang::TermKind::SYMBOL && ts.ground(t);
 }
 
-ScheduleEntry entry_of(const Request& q) {
-  ScheduleEntry e;
-  e.request = q.id;
-  e.task = q.task;
-  e.category = q.category;
-  e.rank = q.rank;
-  e.status = q.status;
-  e.arrival = q.arrival;
-  e.deadline = q.deadline;
-  e.start = q.start;
-  e.finish = q.finish;
-  e.reason = q.reason;
-  e.actions = q.actions;
-  e.failures = q.failures;
-  e.preemptions = q.preemptions;
-  if (q.status == RequestStatus::DONE) e.response = q.finish - q.arrival;
-  return e;
-}
-
-// Counts one request into the totals; an open one's lateness runs to `now`.
-void add_to_totals(ScheduleTotals& tot, const ScheduleEntry& e, double now) {
-  if (e.deadline >= 0 && e.status != RequestStatus::IMPOSSIBLE && e.status != RequestStatus::CANCELLED) {
-    ++tot.deadlines;
-    // Done late, or still open (its forecast finish, else now) past the deadline.
-    double end = e.finish >= 0 ? e.finish : now;
-    if (end > e.deadline + 1e-9) {
-      ++tot.missed;
-      tot.total_lateness += end - e.deadline;
-      for (auto& c : tot.categories)
-        if (c.name == e.category) {
-          ++c.missed;
-          c.lateness += end - e.deadline;
-        }
-    } else if (e.status == RequestStatus::DONE) {
-      ++tot.met;
-    }
-  }
-  if (e.status == RequestStatus::DONE) {
-    ++tot.done;
-    tot.total_response += e.response;
-    tot.max_response = std::max(tot.max_response, e.response);
-    tot.makespan = std::max(tot.makespan, e.finish);
-    for (auto& c : tot.categories)
-      if (c.name == e.category) {
-        ++c.done;
-        c.total_response += e.response;
-      }
-  } else if (e.status == RequestStatus::IMPOSSIBLE) {
-    ++tot.impossible;
-  } else if (e.status == RequestStatus::CANCELLED) {
-    ++tot.cancelled;
-  } else {
-    ++tot.unfinished;
-  }
-}
-
 }  // namespace
-
-const Request* RequestTable::find(uint32_t id) const {
-  auto it = by_id_.find(id);
-  return it == by_id_.end() ? nullptr : &it->second;
-}
-
-const Request& RequestTable::operator[](uint32_t id) const {
-  const Request* q = find(id);
-  if (!q) throw std::out_of_range(retired(id) ? "request " + std::to_string(id) + " was retired" : "no request " + std::to_string(id));
-  return *q;
-}
-
-Request& RequestTable::operator[](uint32_t id) { return const_cast<Request&>(static_cast<const RequestTable&>(*this)[id]); }
-
-Request& RequestTable::add(Request r) {
-  r.id = issued_++;
-  return by_id_.emplace_hint(by_id_.end(), r.id, std::move(r))->second;
-}
-
-void RequestTable::retire(uint32_t id) { by_id_.erase(id); }
 
 Executive::Executive(const lang::Model& model, const logic::FunctionTable& functions, const priority::PriorityTable* table,
                      std::vector<TermId> initial_world, ExecutiveOptions options)
     : model_(model), functions_(functions), table_(table), options_(std::move(options)), planner_(model, functions), world_(std::move(initial_world)) {
-  if (table_)
-    for (const auto& c : table_->categories()) retired_totals_.categories.push_back({c.name, c.rank, 0, 0.0, 0, 0.0});
-  std::sort(retired_totals_.categories.begin(), retired_totals_.categories.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
+  finished_.set_categories(table_);
 }
 
 std::string Executive::text(TermId t) const { return lang::term_text(*model_.terms, t); }
@@ -196,7 +50,7 @@ void Executive::add_log(double time, LogKind kind, int request, std::string text
 bool Executive::idle() const { return !running_ && open_.empty(); }
 
 void Executive::finished_now(uint32_t r) {
-  if (options_.keep_finished > 0) finished_.push_back(r);
+  if (options_.keep_finished > 0) finished_.add(r);
 }
 
 // Called at the end of each call that changes the executive. A finished request still
@@ -204,31 +58,14 @@ void Executive::finished_now(uint32_t r) {
 // shared JSHOP2 segment) is held until the plan lets it go. Retired requests take no
 // part in any decision: only open requests are planned and ordered.
 void Executive::retire_finished() {
-  if (options_.keep_finished == 0 || finished_.size() <= options_.keep_finished) return;
+  if (!finished_.over(options_.keep_finished)) return;
   std::vector<uint32_t> named;
   if (running_) named.push_back(running_->request);
   for (const Segment& s : agenda_) {
     named.insert(named.end(), s.requests.begin(), s.requests.end());
     named.insert(named.end(), s.step_request.begin(), s.step_request.end());
   }
-  std::sort(named.begin(), named.end());
-  std::size_t excess = finished_.size() - options_.keep_finished;
-  for (auto it = finished_.begin(); it != finished_.end() && excess > 0;) {
-    if (!requests_.find(*it)) {  // listed twice (found impossible after it had finished): gone already
-      it = finished_.erase(it);
-      --excess;
-      continue;
-    }
-    if (std::binary_search(named.begin(), named.end(), *it)) {
-      ++it;
-      continue;
-    }
-    add_to_totals(retired_totals_, entry_of(requests_[*it]), now_);
-    requests_.retire(*it);
-    ++retired_;
-    it = finished_.erase(it);
-    --excess;
-  }
+  finished_.retire(requests_, options_.keep_finished, std::move(named), now_);
 }
 
 uint32_t Executive::submit(TermId task, double time, double deadline) {
@@ -357,7 +194,7 @@ void Executive::finish_requests(double time) {
     Segment& s = agenda_.front();
     for (std::size_t i = 0; i < s.requests.size(); ++i) {
       Request& q = requests_[s.requests[i]];
-      if (finished(q.status)) continue;
+      if (is_finished(q.status)) continue;
       if (s.last_step[i] >= static_cast<int>(s.executed)) continue;
       q.status = RequestStatus::DONE;
       if (q.start < 0) q.start = time;
@@ -405,7 +242,7 @@ bool Executive::cancel(uint32_t r, double time) {
   if (r >= requests_.issued()) throw std::out_of_range("no request " + std::to_string(r));
   if (requests_.retired(r)) return false;  // it finished
   Request& q = requests_[r];
-  if (finished(q.status)) return false;
+  if (is_finished(q.status)) return false;
   now_ = std::max(now_, time);
   q.status = RequestStatus::CANCELLED;
   q.finish = time;
@@ -427,7 +264,7 @@ std::vector<Executive::PlannedStep> Executive::planned_steps() const {
   for (const Segment& s : agenda_)
     for (uint32_t k = s.executed; k < s.plan.steps.size(); ++k) {
       uint32_t r = s.step_request[k];
-      if (finished(requests_[r].status) && !(running_ && &s == &agenda_.front() && k == s.executed)) continue;
+      if (is_finished(requests_[r].status) && !(running_ && &s == &agenda_.front() && k == s.executed)) continue;
       out.push_back({s.plan.steps[k].action, s.plan.steps[k].cost, r, running_.has_value() && &s == &agenda_.front() && k == s.executed});
     }
   return out;
@@ -446,31 +283,7 @@ bool Executive::before(const Request& a, const Request& b) const {
 std::vector<TermId> Executive::remaining_work(uint32_t r) const {
   for (const Segment& s : agenda_) {
     auto pos = std::find(s.requests.begin(), s.requests.end(), r);
-    if (pos == s.requests.end()) continue;
-    const auto& nodes = s.plan.tree.nodes;
-    // Children are created after their parents, so one backward pass classifies every subtree.
-    std::vector<uint8_t> flags(nodes.size(), 0);  // 1: has a step done, 2: has a step not done
-    for (std::size_t i = nodes.size(); i-- > 0;) {
-      const search::TreeNode& n = nodes[i];
-      if (n.primitive && n.step != UINT32_MAX) flags[i] = n.step < s.executed ? 1 : 2;
-      for (uint32_t c : n.children) flags[i] |= flags[c];
-    }
-    // Walk the unfinished part: in a list of siblings, a subtree without steps that comes
-    // before a sibling with steps done was done too (a `goto` that found the robot there).
-    std::vector<TermId> out;
-    auto walk = [&](auto&& self, const std::vector<uint32_t>& list) -> void {
-      std::size_t last_done = 0;
-      for (std::size_t k = 0; k < list.size(); ++k)
-        if (flags[list[k]] & 1) last_done = k + 1;
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        uint32_t i = list[k];
-        if (flags[i] == 1 || (flags[i] == 0 && k < last_done)) continue;
-        if (flags[i] == 3) self(self, nodes[i].children);
-        else out.push_back(nodes[i].task);
-      }
-    };
-    walk(walk, s.roots[static_cast<std::size_t>(pos - s.requests.begin())]);
-    return out;
+    if (pos != s.requests.end()) return exec::remaining_work(s, static_cast<std::size_t>(pos - s.requests.begin()), s.executed);
   }
   return requests_[r].work;
 }
@@ -780,7 +593,7 @@ std::string Executive::order_optimally(std::vector<uint32_t>& order, std::size_t
 ExecSchedule Executive::schedule() const {
   ExecSchedule out;
   out.policy = options_.policy;
-  out.retired = retired_;
+  out.retired = finished_.retired();
   for (const Request& q : requests_) out.entries.push_back(entry_of(q));
   // Entries are in id order: a request of the agenda (always held) is found by bisection.
   auto entry = [&out](uint32_t id) -> ScheduleEntry& {
@@ -791,35 +604,21 @@ ExecSchedule Executive::schedule() const {
   for (const Segment& s : agenda_) {
     for (std::size_t i = 0; i < s.requests.size(); ++i) {
       ScheduleEntry& e = entry(s.requests[i]);
-      if (finished(e.status)) continue;
+      if (is_finished(e.status)) continue;
       e.projected = true;
       if (e.start < 0) e.start = t;
       if (s.last_step[i] < static_cast<int>(s.executed)) e.finish = t;
     }
     for (uint32_t k = s.executed + (running_ && &s == &agenda_.front() ? 1u : 0u); k < s.plan.steps.size(); ++k) {
       ScheduleEntry& e = entry(s.step_request[k]);
-      if (finished(e.status)) continue;  // a cancelled request's steps, until the next replan drops them
+      if (is_finished(e.status)) continue;  // a cancelled request's steps, until the next replan drops them
       if (e.start < 0 || (e.projected && e.actions == 0 && e.start > t)) e.start = t;
       t += duration_of(s.plan.steps[k].action, s.plan.steps[k].cost);
       for (std::size_t i = 0; i < s.requests.size(); ++i)
-        if (s.last_step[i] == static_cast<int>(k) && !finished(entry(s.requests[i]).status)) entry(s.requests[i]).finish = t;
+        if (s.last_step[i] == static_cast<int>(k) && !is_finished(entry(s.requests[i]).status)) entry(s.requests[i]).finish = t;
     }
   }
-  for (ScheduleEntry& e : out.entries)
-    if (e.deadline >= 0 && e.finish >= 0) e.lateness = e.finish - e.deadline;
-  ScheduleTotals& tot = out.totals;
-  tot = retired_totals_;
-  tot.requests = requests_.issued();
-  for (ScheduleEntry& e : out.entries) {
-    if (e.deadline >= 0 && e.status != RequestStatus::IMPOSSIBLE && e.status != RequestStatus::CANCELLED) {
-      // Done late, or still open (its forecast finish, else now) past the deadline.
-      const double end = e.finish >= 0 ? e.finish : now_;
-      e.missed = end > e.deadline + 1e-9;
-      e.met = !e.missed && e.status == RequestStatus::DONE;
-    }
-    add_to_totals(tot, e, now_);
-  }
-  if (tot.done) tot.mean_response = tot.total_response / static_cast<double>(tot.done);
+  finish_schedule(out, finished_.retired_totals(), requests_.issued(), now_);
   return out;
 }
 

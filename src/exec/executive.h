@@ -38,6 +38,8 @@
 #include <vector>
 
 #include "exec/events.h"
+#include "exec/requests.h"
+#include "exec/segment.h"
 #include "exec/world.h"
 #include "lang/model.h"
 #include "logic/functions.h"
@@ -48,105 +50,12 @@
 
 namespace chop::exec {
 
-enum class Policy : uint8_t { PRIORITY, ARRIVAL, JSHOP2 };
-const char* policy_name(Policy p);  // "priority", "arrival", "jshop2"
-
 // How the PRIORITY policy orders the open requests inside a category.
 enum class Order : uint8_t { TABLE, OPTIMAL };
 const char* order_name(Order o);  // "table", "optimal"
 bool parse_order(std::string_view name, Order& out);
 
-enum class RequestStatus : uint8_t {
-  WAITING,     // not started yet, or preempted and waiting to resume
-  RUNNING,     // one of its actions has run and it is not finished
-  DONE,
-  IMPOSSIBLE,  // could not be planned when its turn came; see `reason`
-  CANCELLED,   // cancelled by the caller before it finished
-};
-const char* status_name(RequestStatus s);  // "waiting", "running", "done", "impossible", "cancelled"
-
-struct Request {
-  uint32_t id = 0;             // position in arrival order
-  lang::TermId task = 0;
-  double arrival = 0.0;
-  double deadline = -1.0;      // when it should be done by; -1: no deadline
-  std::string category;        // empty when the table does not list the task
-  int rank = 0;                // 0 when unlisted (ordered after every category)
-  double table_time = 0.0;     // execution time from the table (0 when unlisted)
-  RequestStatus status = RequestStatus::WAITING;
-  double start = -1.0;         // its first action started (or it was found to need none)
-  double finish = -1.0;        // done, or found impossible
-  std::string reason;          // IMPOSSIBLE: why
-  uint32_t actions = 0;        // actions executed for it
-  uint32_t failures = 0;       // of them, failed
-  uint32_t preemptions = 0;    // times an emergency took the robot from it
-  bool preempts = false;       // of a preempting category
-  std::vector<lang::TermId> work;  // remaining work as of the last plan (task terms)
-};
-
-// The requests an executive holds, by id: every unfinished one, and the finished ones not
-// yet retired (ExecutiveOptions::keep_finished). Ids are never reused; a retired id is one
-// given out that is no longer held. Iterates in id (arrival) order.
-class RequestTable {
-  using Map = std::map<uint32_t, Request>;
-
-public:
-  class const_iterator {
-  public:
-    using iterator_category = std::forward_iterator_tag;
-    using value_type = Request;
-    using difference_type = std::ptrdiff_t;
-    using pointer = const Request*;
-    using reference = const Request&;
-    explicit const_iterator(Map::const_iterator it) : it_(it) {}
-    const Request& operator*() const { return it_->second; }
-    const Request* operator->() const { return &it_->second; }
-    const_iterator& operator++() {
-      ++it_;
-      return *this;
-    }
-    bool operator==(const const_iterator& o) const { return it_ == o.it_; }
-    bool operator!=(const const_iterator& o) const { return it_ != o.it_; }
-
-  private:
-    Map::const_iterator it_;
-  };
-
-  uint32_t issued() const { return issued_; }          // ids 0 .. issued()-1 were given out
-  std::size_t size() const { return by_id_.size(); }   // requests held
-  const Request* find(uint32_t id) const;              // null when never issued or retired
-  bool retired(uint32_t id) const { return id < issued_ && !find(id); }
-  // The request with this id; throws std::out_of_range when it is not held.
-  const Request& operator[](uint32_t id) const;
-  Request& operator[](uint32_t id);
-  Request& add(Request r);  // gives it the next id
-  void retire(uint32_t id);
-  const_iterator begin() const { return const_iterator(by_id_.begin()); }
-  const_iterator end() const { return const_iterator(by_id_.end()); }
-
-private:
-  Map by_id_;
-  uint32_t issued_ = 0;
-};
-
-enum class LogKind : uint8_t { ARRIVE, REPLAN, PREEMPT, START, FINISH, FAIL, CHANGE, DONE, IMPOSSIBLE, NOTE, CANCEL };
-const char* log_kind_name(LogKind k);  // "arrive", "replan", ...
-
-struct LogEntry {
-  double time = 0.0;
-  LogKind kind = LogKind::ARRIVE;
-  int request = -1;  // the request concerned, or -1
-  std::string text;
-};
-
-struct NextAction {
-  lang::TermId action = 0;
-  double cost = 0.0;
-  uint32_t request = 0;
-};
-
 class Executive;
-struct LogEntry;
 
 struct ExecutiveOptions {
   Policy policy = Policy::PRIORITY;
@@ -181,46 +90,6 @@ struct ExecutiveOptions {
   std::function<void(const LogEntry&)> on_log;
 };
 
-// One request as the schedule shows it. Unfinished requests have projected times.
-struct ScheduleEntry {
-  uint32_t request = 0;
-  lang::TermId task = 0;
-  std::string category;
-  int rank = 0;
-  RequestStatus status = RequestStatus::WAITING;
-  double arrival = 0.0, start = -1.0, finish = -1.0;
-  double response = -1.0;   // finish - arrival, for requests done
-  double deadline = -1.0;   // -1: none
-  double lateness = 0.0;    // with a deadline: finish - deadline (negative: done that much early)
-  bool met = false, missed = false;  // with a deadline: done by it; done after it, or open past it (as the totals count)
-  bool projected = false;   // start/finish are a forecast from the current plan
-  std::string reason;
-  uint32_t actions = 0, failures = 0, preemptions = 0;
-};
-
-struct ScheduleTotals {
-  std::size_t requests = 0, done = 0, impossible = 0, cancelled = 0, unfinished = 0;
-  double total_response = 0.0, mean_response = 0.0, max_response = 0.0;
-  double makespan = 0.0;     // last finish
-  std::size_t deadlines = 0, met = 0, missed = 0;  // requests with a deadline; done by it; not
-  double total_lateness = 0.0;                     // over the missed ones (unfinished: to now)
-  struct Category {
-    std::string name;
-    int rank = 0;
-    std::size_t done = 0;
-    double total_response = 0.0;
-    std::size_t missed = 0;
-    double lateness = 0.0;
-  };
-  std::vector<Category> categories;  // by rank
-};
-
-struct ExecSchedule {
-  Policy policy = Policy::PRIORITY;
-  std::vector<ScheduleEntry> entries;  // the requests held, in arrival order
-  ScheduleTotals totals;               // over every request, retired ones included
-  std::size_t retired = 0;             // finished requests no longer held (not in entries)
-};
 
 class Executive {
 public:
@@ -268,16 +137,7 @@ public:
   };
   std::vector<PlannedStep> planned_steps() const;
 
-  // A plan for one or more requests, executed front to back; the current plan is the
-  // agenda, segment by segment.
-  struct Segment {
-    search::Plan plan;
-    std::vector<uint32_t> step_request;   // request of each step
-    std::vector<uint32_t> requests;       // requests it serves, in task-list order
-    std::vector<std::vector<uint32_t>> roots;  // for each of `requests`, its tree roots
-    std::vector<int> last_step;           // for each of `requests`, its last step (-1: none)
-    uint32_t executed = 0;                // steps done
-  };
+  using Segment = exec::Segment;
 
   const std::vector<Segment>& agenda() const { return agenda_; }
 
@@ -314,9 +174,7 @@ private:
   search::Planner planner_;
   World world_;
   RequestTable requests_;
-  std::deque<uint32_t> finished_;       // with keep_finished: held finished requests, oldest first
-  ScheduleTotals retired_totals_;       // the schedule's totals over the retired requests
-  std::size_t retired_ = 0;
+  FinishedWindow finished_;             // with keep_finished: the finished requests held, and the retired ones' totals
   std::vector<uint32_t> open_;          // unfinished requests, in arrival order
   std::vector<Segment> agenda_;         // the current plan, segment by segment
   std::optional<NextAction> running_;
