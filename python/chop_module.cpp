@@ -53,6 +53,8 @@ const char* state_kind(chop::StateError::Kind k) {
     case chop::StateError::Kind::UNKNOWN_ACTION: return "unknown_action";
     case chop::StateError::Kind::NOT_RUNNING: return "not_running";
     case chop::StateError::Kind::RETIRED: return "retired";
+    case chop::StateError::Kind::UNKNOWN_ROBOT: return "unknown_robot";
+    case chop::StateError::Kind::ROBOT_NEEDED: return "robot_needed";
   }
   return "unknown";
 }

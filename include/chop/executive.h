@@ -29,6 +29,22 @@
 // only on the calls and their times, so the same calls at the same times give the same
 // log, the same actions and the same schedule.
 //
+// Several robots. The robots are the objects named by `(robot NAME)` atoms of the problem's
+// initial state (ExecutiveOptions::robot_predicate names another predicate). Without such
+// atoms there is one implicit robot and nothing names a robot. With them, each robot's
+// control loop asks next_action(robot) and reports its actions done or failed, all at the
+// same time, on one shared world; the executive shares the requests out among the robots
+// by priority, each to the robot that would finish it soonest, and plans for robot R with
+// `(self R)` in the state. The rule that keeps the robots from getting in each other's
+// way (docs/fleet.md): an action starts only when its precondition holds in the current
+// world; its deletions apply when it starts, its additions when it is reported done; a
+// failed action's deletions are restored, then the failure's change applies; a robot's
+// next work is planned from the world as its own running action will leave it, the other
+// robots' running actions counted by their deletions. When a robot's next action no
+// longer applies (another robot took the cup), its work is replanned, never dispatched
+// blindly. A request of a preempting category goes to the robot that would finish it
+// first, which drops its lower-category request at its next action boundary.
+//
 // Threads. An Executive is not thread-safe: call it from one thread at a time (a server
 // holds a mutex around it). Event handlers run inside the call that caused the event.
 //
@@ -56,10 +72,13 @@ namespace chop {
 // How the executive orders the requests it has.
 enum class ExecPolicy {
   PRIORITY,  // by the priority table; emergencies preempt at the next action boundary
-  ARRIVAL,   // arrival order, never preempting (a baseline)
-  JSHOP2,    // every unfinished request in one :unordered task list, as JSHOP2 would (a baseline)
+  ARRIVAL,   // arrival order, never preempting (a baseline; one robot only)
+  JSHOP2,    // every unfinished request in one :unordered task list, as JSHOP2 would (a baseline; one robot only)
+  // Baselines with several robots (Simulation only):
+  QUICKEST_FINISH,  // each request, in arrival order, kept by the robot that would finish it first; no categories, no preemption
+  ONE_ROBOT,        // PRIORITY with the first robot alone
 };
-const char* to_string(ExecPolicy p);  // "priority", "arrival", "jshop2"
+const char* to_string(ExecPolicy p);  // "priority", "arrival", "jshop2", "quickest-finish", "one-robot"
 
 // Inside one category (PRIORITY policy): the table's execution times, or the order with
 // the least total waiting from where the robot is, travel included.
@@ -91,6 +110,8 @@ struct ExecutiveOptions {
   uint64_t node_limit = 200'000;
   double time_limit_seconds = 0;      // 0: none
   uint64_t max_depth = 1'000'000;
+  // The predicate whose `(PREDICATE NAME)` atoms in the initial state name the robots.
+  std::string robot_predicate = "robot";
 };
 
 // Atoms that appear in and disappear from the world, as text: "(blocked kitchen)".
@@ -109,6 +130,7 @@ struct Action {
   double duration = 0;            // expected: from the durations table, else the cost
   uint32_t request = 0;           // the request it serves
   double start = 0;               // when next_action() gave it out
+  std::string robot;              // the robot that runs it; empty with one implicit robot
 };
 
 struct RequestInfo {
@@ -124,6 +146,8 @@ struct RequestInfo {
   double finish = -1;    // done, impossible or cancelled; -1: not yet
   std::string reason;    // IMPOSSIBLE: why
   uint32_t actions = 0, failures = 0, preemptions = 0;
+  std::string robot;                // with several robots: the one it is given to now, if any
+  std::vector<std::string> robots;  // with several robots: those that ran its actions
 };
 
 // One line of the executive's log.
@@ -134,6 +158,7 @@ struct Event {
                          // impossible, cancel, note
   int request = -1;      // the request concerned, or -1
   std::string text;      // e.g. "start (!move dock bedroom) for (emergency_fall grandma)"
+  std::string robot;     // with several robots: the robot concerned, if any
 };
 
 // The schedule: every request with its times; unfinished ones forecast from the plan.
@@ -153,6 +178,8 @@ struct ScheduleRow {
   double lateness = 0;
   std::string reason;
   uint32_t actions = 0, failures = 0, preemptions = 0;
+  std::vector<std::string> robots;  // with several robots: those that worked on it
+  std::string robot;                // with several robots: the one it is given to, while unfinished
 };
 
 // The totals count every request the executive was given, retired ones included.
@@ -183,6 +210,7 @@ struct PlannedStep {
   double cost = 0;
   double duration = 0;
   bool running = false;  // the action the robot is running now
+  std::string robot;     // with several robots: the robot that will run it
 };
 
 // A task the robot can be asked to do: a task of the domain, with its category.
@@ -203,6 +231,8 @@ public:
     UNKNOWN_ACTION,   // no action has this id
     NOT_RUNNING,      // the action is not the one running (already reported, or superseded)
     RETIRED,          // the request finished and was retired (ExecutiveOptions::keep_finished)
+    UNKNOWN_ROBOT,    // no robot has this name
+    ROBOT_NEEDED,     // several robots: the call must say which
   };
   StateError(Kind kind, const std::string& what) : std::logic_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
@@ -253,35 +283,49 @@ public:
   bool cancel(uint32_t request, std::optional<double> time = std::nullopt);
 
   // The action to run now, or nothing when there is nothing to do. While an action is
-  // running (given out and not yet reported), returns that same action again.
+  // running (given out and not yet reported), returns that same action again. With
+  // several robots, name the robot (StateError ROBOT_NEEDED otherwise, UNKNOWN_ROBOT for
+  // a name that is none of them); with one implicit robot, an empty name.
   std::optional<Action> next_action(std::optional<double> time = std::nullopt);
-  // The running action finished as planned: its effects now hold.
+  std::optional<Action> next_action(const std::string& robot, std::optional<double> time = std::nullopt);
+  // The running action finished as planned: its effects now hold. (With several robots,
+  // the action's id says whose it is.)
   void done(uint64_t action, std::optional<double> time = std::nullopt);
   // The running action failed: its effects do not hold, `changes` do. `why` goes into the log.
   void failed(uint64_t action, const WorldChange& changes = {}, std::optional<double> time = std::nullopt, const std::string& why = "");
-  // The robot's sensors saw the world change; the next action boundary replans.
-  void update_world(const WorldChange& changes, std::optional<double> time = std::nullopt, const std::string& source = "world");
+  // The robot's sensors saw the world change; the next action boundary replans. `robot`
+  // (several robots) names the robot whose sensors saw it, for the log; empty: none.
+  void update_world(const WorldChange& changes, std::optional<double> time = std::nullopt, const std::string& source = "world",
+                    const std::string& robot = "");
 
   // A line of the caller's own in the log.
   void note(const std::string& text, std::optional<double> time = std::nullopt);
 
   // What the executive knows now.
+  // The robots' names, in the order the problem names them; empty with one implicit robot.
+  std::vector<std::string> robots() const;
+  // The running action; with several robots, the one given out first of those running.
   std::optional<Action> running() const;
+  std::optional<Action> running(const std::string& robot) const;  // that robot's
+  std::vector<Action> running_actions() const;                    // every robot's, by robot
   std::vector<RequestInfo> requests() const;  // those held: every unfinished one, the recent finished
   RequestInfo request(uint32_t id) const;  // throws StateError for an unknown or retired id
   Schedule schedule() const;
   std::vector<PlannedStep> plan() const;   // the remaining actions of the current plan
   // The current plan with its decomposition, as a JSON array, one element per part of the
-  // plan in the order the robot runs them: {"requests": [ids], "roots": [[node ids] per
+  // plan in the order the robot runs them (with several robots: robot by robot, each
+  // element with "robot": NAME first): {"requests": [ids], "roots": [[node ids] per
   // request], "executed": steps of it done, "plan": {...}}, where "plan" is a plan as
   // `chop plan --format json` writes it (docs/json-format.md: steps, and the tree with
   // "roots" and "nodes"). The leaves whose step is past "executed" are plan()'s steps
   // (but for those of a request cancelled meanwhile, until the next replan drops them).
   std::string plan_json() const;
-  std::vector<std::string> world() const;  // the atoms that hold, in insertion order
+  // The atoms that hold, in insertion order; with several robots, the running actions'
+  // deletions applied and not yet their additions.
+  std::vector<std::string> world() const;
   std::vector<Event> log() const;          // with keep_log; empty otherwise
   std::vector<TaskKind> task_kinds() const;  // the domain's tasks with their categories
-  bool idle() const;                       // no action running and no request unfinished
+  bool idle() const;                       // no action running (on any robot) and no request unfinished
   // The log, the actions run and the schedule as `chop run` prints them: "text", "json"
   // or "html" (the log needs keep_log). `title` names the run (the journal, say).
   std::string report(const std::string& format, const std::string& title = "") const;
@@ -303,7 +347,9 @@ private:
 // `chop run`: the executive over a list of events in simulated time. Actions last their
 // duration; events that come while an action runs take effect at once (a failure of
 // the running action ends it there); the executive sees them at the next boundary. The
-// same requests and events are run under each policy asked for, for comparison.
+// same requests and events are run under each policy asked for, for comparison. With
+// several robots, every robot acts at once (docs/fleet.md), and the report ends with a
+// lower bound on the response any schedule could give.
 class Simulation {
 public:
   Simulation();
@@ -322,14 +368,18 @@ public:
 
   struct Result {
     ExecPolicy policy = ExecPolicy::PRIORITY;
-    std::vector<Event> log;
+    std::vector<Event> log;  // with several robots, each event names its robot
     Schedule schedule;
     uint64_t replans = 0;
     bool stopped = false;  // hit the safety stop on the number of actions
   };
   // Runs every policy in `policies`, the first one being the one reported in detail.
-  std::vector<Result> run(const ExecutiveOptions& options,
-                          const std::vector<ExecPolicy>& policies = {ExecPolicy::PRIORITY, ExecPolicy::ARRIVAL, ExecPolicy::JSHOP2});
+  // Empty: PRIORITY, ARRIVAL, JSHOP2 with one implicit robot; PRIORITY, ONE_ROBOT,
+  // QUICKEST_FINISH with several robots (a policy that does not fit the problem's robots
+  // throws chop::Error).
+  std::vector<Result> run(const ExecutiveOptions& options, const std::vector<ExecPolicy>& policies = {});
+  // The problem's robots (after load_problem_file()); empty with one implicit robot.
+  std::vector<std::string> robots() const;
   // The last run as `chop run` prints it: "text", "json" or "html".
   std::string report(const std::string& format) const;
 

@@ -5,11 +5,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cctype>
 #include <map>
 
 #include "api/session_impl.h"
 #include "exec/events.h"
 #include "exec/executive.h"
+#include "exec/fleet.h"
+#include "exec/fleet_bound.h"
+#include "exec/fleet_simulation.h"
+#include "exec/robots.h"
 #include "exec/simulation.h"
 #include "io/json_writer.h"
 #include "io/run_html.h"
@@ -20,7 +25,13 @@
 
 namespace chop {
 
-const char* to_string(ExecPolicy p) { return exec::policy_name(static_cast<exec::Policy>(p)); }
+const char* to_string(ExecPolicy p) {
+  switch (p) {
+    case ExecPolicy::QUICKEST_FINISH: return "quickest-finish";
+    case ExecPolicy::ONE_ROBOT: return "one-robot";
+    default: return exec::policy_name(static_cast<exec::Policy>(p));
+  }
+}
 const char* to_string(RequestOrder o) { return o == RequestOrder::TABLE ? "table" : "optimal"; }
 const char* to_string(RequestState s) { return exec::status_name(static_cast<exec::RequestStatus>(s)); }
 
@@ -125,6 +136,22 @@ Schedule to_public(const lang::TermStore& ts, const exec::ExecSchedule& s) {
   return out;
 }
 
+std::string fold(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// ARRIVAL and JSHOP2 are one robot's baselines; QUICKEST_FINISH and ONE_ROBOT need robots.
+void check_policy_fits(ExecPolicy p, const exec::Roster& roster) {
+  bool fleet_only = p == ExecPolicy::QUICKEST_FINISH || p == ExecPolicy::ONE_ROBOT;
+  bool single_only = p == ExecPolicy::ARRIVAL || p == ExecPolicy::JSHOP2;
+  if (fleet_only && roster.implicit())
+    api::throw_plain(std::string("the policy '") + to_string(p) + "' shares requests among robots, and the problem names none (no robot atoms)");
+  if (single_only && !roster.implicit())
+    api::throw_plain(std::string("the policy '") + to_string(p) + "' is for one robot, and the problem names " + std::to_string(roster.robots.size()) +
+                     " robots (use priority, one-robot or quickest-finish)");
+}
+
 exec::ExecutiveOptions internal_options(const ExecutiveOptions& o) {
   exec::ExecutiveOptions eo;
   eo.policy = static_cast<exec::Policy>(o.policy);
@@ -144,33 +171,65 @@ exec::ExecutiveOptions internal_options(const ExecutiveOptions& o) {
 struct Executive::Impl {
   Inputs in;
   ExecutiveOptions options;
-  std::unique_ptr<exec::Executive> ex;
+  exec::Roster roster;                   // empty: one implicit robot
+  std::unique_ptr<exec::Executive> ex;   // one implicit robot
+  std::unique_ptr<exec::Fleet> fleet;    // several robots
   std::chrono::steady_clock::time_point started_at;
-  std::optional<Action> running;
+  std::vector<std::optional<Action>> running;  // per robot (one slot for the implicit robot)
+  std::vector<lang::TermId> running_term;
   uint64_t actions_given = 0;  // ids 1..actions_given have been given out
   uint64_t events_made = 0;
   std::vector<Event> log;
   std::vector<exec::LogEntry> internal_log;    // with keep_log, for report()
   std::vector<exec::ExecutedAction> executed;  // with keep_log, for report()
-  lang::TermId running_term = 0;
   std::map<uint64_t, EventHandler> handlers;
   uint64_t subscriptions_made = 0;
 
   void need_loading() const {
-    if (ex) throw StateError(StateError::Kind::NOT_STARTED, "the executive has started: load everything before start()");
+    if (started()) throw StateError(StateError::Kind::NOT_STARTED, "the executive has started: load everything before start()");
   }
-  exec::Executive& live() {
-    if (!ex) throw StateError(StateError::Kind::NOT_STARTED, "the executive has not started: call start() first");
-    return *ex;
+  bool started() const { return ex || fleet; }
+  void need_started() const {
+    if (!started()) throw StateError(StateError::Kind::NOT_STARTED, "the executive has not started: call start() first");
   }
-  const exec::Executive& live() const { return const_cast<Impl*>(this)->live(); }
+  const exec::RequestTable& table() const {
+    need_started();
+    return ex ? ex->requests() : fleet->requests();
+  }
 
-  double clock() const { return ex ? std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count() : 0.0; }
+  double clock() const { return started() ? std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count() : 0.0; }
   double at(std::optional<double> t) const { return t ? *t : clock(); }
   std::string text(lang::TermId t) const { return lang::term_text(*in.model.terms, t); }
+  std::string robot_name(int robot) const { return robot >= 0 && !roster.implicit() ? roster.robots[static_cast<std::size_t>(robot)].text : ""; }
+  std::vector<std::string> robot_names(const std::vector<uint32_t>& robots) const {
+    std::vector<std::string> out;
+    for (uint32_t r : robots) out.push_back(robot_name(static_cast<int>(r)));
+    return out;
+  }
+
+  // The slot of the robot a call names: an empty name is the only robot there is.
+  std::size_t slot(const std::string& robot, const char* call) const {
+    if (roster.implicit()) {
+      if (robot.empty()) return 0;
+      throw StateError(StateError::Kind::UNKNOWN_ROBOT, std::string(call) + ": the problem names no robots, so there is no robot '" + robot + "'");
+    }
+    if (robot.empty()) {
+      if (roster.robots.size() == 1) return 0;
+      throw StateError(StateError::Kind::ROBOT_NEEDED, std::string(call) + ": the problem has " + std::to_string(roster.robots.size()) +
+                                                           " robots (" + robot_list() + "): say which");
+    }
+    int i = roster.find(robot);
+    if (i < 0) throw StateError(StateError::Kind::UNKNOWN_ROBOT, std::string(call) + ": no robot is called '" + robot + "' (the robots: " + robot_list() + ")");
+    return static_cast<std::size_t>(i);
+  }
+  std::string robot_list() const {
+    std::string out;
+    for (const auto& r : roster.robots) out += (out.empty() ? "" : ", ") + r.text;
+    return out;
+  }
 
   void emit(const exec::LogEntry& e) {
-    Event ev{++events_made, e.time, exec::log_kind_name(e.kind), e.request, e.text};
+    Event ev{++events_made, e.time, exec::log_kind_name(e.kind), e.request, e.text, robot_name(e.robot)};
     if (options.keep_log) {
       log.push_back(ev);
       internal_log.push_back(e);
@@ -192,11 +251,13 @@ struct Executive::Impl {
     return out;
   }
 
-  void check_running(uint64_t action, const char* call) const {
+  // The slot running `action`; throws when no robot runs it.
+  std::size_t running_slot(uint64_t action, const char* call) const {
     if (action == 0 || action > actions_given)
       throw StateError(StateError::Kind::UNKNOWN_ACTION, std::string(call) + ": no action has id " + std::to_string(action));
-    if (!running || running->id != action)
-      throw StateError(StateError::Kind::NOT_RUNNING, std::string(call) + ": action " + std::to_string(action) + " is not running (it was already reported)");
+    for (std::size_t i = 0; i < running.size(); ++i)
+      if (running[i] && running[i]->id == action) return i;
+    throw StateError(StateError::Kind::NOT_RUNNING, std::string(call) + ": action " + std::to_string(action) + " is not running (it was already reported)");
   }
 
   RequestInfo info(const exec::Request& q) const {
@@ -215,7 +276,20 @@ struct Executive::Impl {
     r.actions = q.actions;
     r.failures = q.failures;
     r.preemptions = q.preemptions;
+    r.robot = exec::is_finished(q.status) ? "" : robot_name(q.robot);
+    r.robots = robot_names(q.robots);
     return r;
+  }
+
+  Schedule schedule() const {
+    const lang::TermStore& ts = *in.model.terms;
+    exec::ExecSchedule s = ex ? ex->schedule() : fleet->schedule();
+    Schedule out = to_public(ts, s);
+    for (std::size_t i = 0; i < s.entries.size(); ++i) {
+      out.rows[i].robots = robot_names(s.entries[i].robots);
+      out.rows[i].robot = robot_name(s.entries[i].robot);
+    }
+    return out;
   }
 };
 
@@ -265,24 +339,37 @@ void Executive::start(const ExecutiveOptions& options) {
   m.need_loading();
   const lang::ProblemPart& part = m.in.world_part();
   exec::ExecutiveOptions eo = internal_options(options);
+  m.in.guarded([&] { m.roster = exec::read_roster(*m.in.model.terms, m.in.model.problems.front(), part, fold(options.robot_predicate)); });
+  check_policy_fits(options.policy, m.roster);
   m.in.check();
   m.options = options;
   eo.log = false;  // the public log is kept here, as Events
   eo.duration = [&in = m.in](lang::TermId a, double cost) { return in.duration(a, cost); };
   eo.on_log = [&m](const exec::LogEntry& e) { m.emit(e); };
-  m.ex = std::make_unique<exec::Executive>(m.in.model, m.in.functions, m.in.table ? &*m.in.table : nullptr, part.atoms, std::move(eo));
+  const priority::PriorityTable* table = m.in.table ? &*m.in.table : nullptr;
+  if (m.roster.implicit()) {
+    m.ex = std::make_unique<exec::Executive>(m.in.model, m.in.functions, table, part.atoms, std::move(eo));
+  } else {
+    if (options.policy == ExecPolicy::ONE_ROBOT) m.roster.robots.resize(1);
+    exec::FleetOptions fo;
+    fo.base = std::move(eo);
+    fo.policy = options.policy == ExecPolicy::QUICKEST_FINISH ? exec::FleetPolicy::QUICKEST_FINISH : exec::FleetPolicy::PRIORITY;
+    m.fleet = std::make_unique<exec::Fleet>(m.in.model, m.in.functions, table, m.roster, part.atoms, std::move(fo));
+  }
+  m.running.assign(m.roster.size(), std::nullopt);
+  m.running_term.assign(m.roster.size(), 0);
   m.started_at = std::chrono::steady_clock::now();
   if (options.submit_problem_tasks)
-    for (lang::TermId t : exec::task_atoms(part.tasks)) m.ex->submit(t, 0.0);
+    for (lang::TermId t : exec::task_atoms(part.tasks)) m.ex ? m.ex->submit(t, 0.0) : m.fleet->submit(t, 0.0);
 }
 
-bool Executive::started() const { return impl_->ex != nullptr; }
+bool Executive::started() const { return impl_->started(); }
 const ExecutiveOptions& Executive::options() const { return impl_->options; }
 std::vector<Diagnostic> Executive::warnings() const { return impl_->in.warnings(); }
 
 uint32_t Executive::submit(const std::string& task, std::optional<double> time, const std::string& source, std::optional<double> deadline) {
   Impl& m = *impl_;
-  exec::Executive& ex = m.live();
+  m.need_started();
   lang::TermId t = 0;
   m.in.guarded([&] { t = exec::read_task_text(m.in.model, *m.in.model.terms, source, task); });
   if (deadline && !(*deadline >= 0 && std::isfinite(*deadline))) {
@@ -295,22 +382,25 @@ uint32_t Executive::submit(const std::string& task, std::optional<double> time, 
     d.rendered = source + ": error: " + d.message;
     throw Error(std::move(d));
   }
-  return ex.submit(t, m.at(time), deadline ? *deadline : -1.0);
+  double due = deadline ? *deadline : -1.0;
+  return m.ex ? m.ex->submit(t, m.at(time), due) : m.fleet->submit(t, m.at(time), due);
 }
 
 bool Executive::cancel(uint32_t request, std::optional<double> time) {
   Impl& m = *impl_;
-  exec::Executive& ex = m.live();
-  if (request >= ex.requests().issued()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(request));
-  return ex.cancel(request, m.at(time));
+  if (request >= m.table().issued()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(request));
+  return m.ex ? m.ex->cancel(request, m.at(time)) : m.fleet->cancel(request, m.at(time));
 }
 
-std::optional<Action> Executive::next_action(std::optional<double> time) {
+std::optional<Action> Executive::next_action(std::optional<double> time) { return next_action("", time); }
+
+std::optional<Action> Executive::next_action(const std::string& robot, std::optional<double> time) {
   Impl& m = *impl_;
-  exec::Executive& ex = m.live();
-  if (m.running) return m.running;
+  m.need_started();
+  std::size_t i = m.slot(robot, "next_action");
+  if (m.running[i]) return m.running[i];
   double t = m.at(time);
-  std::optional<exec::NextAction> a = ex.next_action(t);
+  std::optional<exec::NextAction> a = m.ex ? m.ex->next_action(t) : m.fleet->next_action(i, t);
   if (!a) return std::nullopt;
   const lang::TermStore& ts = *m.in.model.terms;
   Action out;
@@ -318,59 +408,88 @@ std::optional<Action> Executive::next_action(std::optional<double> time) {
   out.text = m.text(a->action);
   out.name = m.in.model.name(ts.symbol_of(ts.head(a->action)));
   const auto& items = ts.elements(a->action);
-  for (std::size_t i = 1; i < items.size(); ++i) out.args.push_back(m.text(items[i]));
+  for (std::size_t k = 1; k < items.size(); ++k) out.args.push_back(m.text(items[k]));
   out.cost = a->cost;
   out.duration = m.in.duration(a->action, a->cost);
   out.request = a->request;
   out.start = t;
-  m.running = out;
-  m.running_term = a->action;
+  out.robot = m.robot_name(m.roster.implicit() ? -1 : static_cast<int>(i));
+  m.running[i] = out;
+  m.running_term[i] = a->action;
   return out;
 }
 
 void Executive::done(uint64_t action, std::optional<double> time) {
   Impl& m = *impl_;
-  exec::Executive& ex = m.live();
-  m.check_running(action, "done");
+  m.need_started();
+  std::size_t i = m.running_slot(action, "done");
   double t = m.at(time);
-  ex.action_done(t);
-  if (m.options.keep_log) m.executed.push_back({m.running->start, t, m.running_term, m.running->request, false, {}});
-  m.running.reset();
+  if (m.ex) m.ex->action_done(t);
+  else m.fleet->action_done(i, t);
+  const Action& a = *m.running[i];
+  if (m.options.keep_log) m.executed.push_back({a.start, t, m.running_term[i], a.request, false, {}, m.fleet ? static_cast<int>(i) : -1});
+  m.running[i].reset();
 }
 
 void Executive::failed(uint64_t action, const WorldChange& changes, std::optional<double> time, const std::string& why) {
   Impl& m = *impl_;
-  exec::Executive& ex = m.live();
-  m.check_running(action, "failed");
+  m.need_started();
+  std::size_t i = m.running_slot(action, "failed");
   exec::WorldChange c = m.read_change(changes, "failed");
   double t = m.at(time);
-  ex.action_failed(c, t, why);
-  if (m.options.keep_log) m.executed.push_back({m.running->start, t, m.running_term, m.running->request, true, {}});
-  m.running.reset();
+  if (m.ex) m.ex->action_failed(c, t, why);
+  else m.fleet->action_failed(i, c, t, why);
+  const Action& a = *m.running[i];
+  if (m.options.keep_log) m.executed.push_back({a.start, t, m.running_term[i], a.request, true, {}, m.fleet ? static_cast<int>(i) : -1});
+  m.running[i].reset();
 }
 
-void Executive::update_world(const WorldChange& changes, std::optional<double> time, const std::string& source) {
+void Executive::update_world(const WorldChange& changes, std::optional<double> time, const std::string& source, const std::string& robot) {
   Impl& m = *impl_;
-  exec::Executive& ex = m.live();
+  m.need_started();
+  int who = robot.empty() ? -1 : static_cast<int>(m.slot(robot, "update_world"));
   exec::WorldChange c = m.read_change(changes, source);
-  ex.change_world(c, m.at(time));
+  if (m.ex) m.ex->change_world(c, m.at(time));
+  else m.fleet->change_world(c, m.at(time), who);
 }
 
 void Executive::note(const std::string& text, std::optional<double> time) {
   Impl& m = *impl_;
-  m.live().note(m.at(time), text);
+  m.need_started();
+  if (m.ex) m.ex->note(m.at(time), text);
+  else m.fleet->note(m.at(time), text);
 }
 
-std::optional<Action> Executive::running() const { return impl_->running; }
+std::vector<std::string> Executive::robots() const {
+  std::vector<std::string> out;
+  for (const auto& r : impl_->roster.robots) out.push_back(r.text);
+  return out;
+}
+
+std::optional<Action> Executive::running() const {
+  std::optional<Action> first;
+  for (const auto& a : impl_->running)
+    if (a && (!first || a->id < first->id)) first = a;
+  return first;
+}
+
+std::optional<Action> Executive::running(const std::string& robot) const { return impl_->running.at(impl_->slot(robot, "running")); }
+
+std::vector<Action> Executive::running_actions() const {
+  std::vector<Action> out;
+  for (const auto& a : impl_->running)
+    if (a) out.push_back(*a);
+  return out;
+}
 
 std::vector<RequestInfo> Executive::requests() const {
   std::vector<RequestInfo> out;
-  for (const exec::Request& q : impl_->live().requests()) out.push_back(impl_->info(q));
+  for (const exec::Request& q : impl_->table()) out.push_back(impl_->info(q));
   return out;
 }
 
 RequestInfo Executive::request(uint32_t id) const {
-  const exec::RequestTable& rs = impl_->live().requests();
+  const exec::RequestTable& rs = impl_->table();
   if (id >= rs.issued()) throw StateError(StateError::Kind::UNKNOWN_REQUEST, "no request has id " + std::to_string(id));
   if (rs.retired(id))
     throw StateError(StateError::Kind::RETIRED, "request " + std::to_string(id) + " has finished and was retired from the working set (the " +
@@ -378,28 +497,52 @@ RequestInfo Executive::request(uint32_t id) const {
   return impl_->info(rs[id]);
 }
 
-Schedule Executive::schedule() const { return to_public(*impl_->in.model.terms, impl_->live().schedule()); }
+Schedule Executive::schedule() const {
+  impl_->need_started();
+  return impl_->schedule();
+}
 
 std::vector<PlannedStep> Executive::plan() const {
+  const Impl& m = *impl_;
+  m.need_started();
   std::vector<PlannedStep> out;
-  for (const auto& s : impl_->live().planned_steps())
-    out.push_back({impl_->text(s.action), s.request, s.cost, impl_->in.duration(s.action, s.cost), s.running});
+  if (m.ex)
+    for (const auto& s : m.ex->planned_steps()) out.push_back({m.text(s.action), s.request, s.cost, m.in.duration(s.action, s.cost), s.running, ""});
+  else
+    for (const auto& s : m.fleet->planned_steps())
+      out.push_back({m.text(s.action), s.request, s.cost, m.in.duration(s.action, s.cost), s.running, m.robot_name(static_cast<int>(s.robot))});
   return out;
 }
 
 std::string Executive::plan_json() const {
   const Impl& m = *impl_;
+  m.need_started();
   nlohmann::ordered_json parts = nlohmann::ordered_json::array();
   std::size_t number = 0;
-  for (const exec::Executive::Segment& s : m.live().agenda())
-    parts.push_back({{"requests", s.requests}, {"roots", s.roots}, {"executed", s.executed},
-                     {"plan", io::plan_object_json(m.in.model, s.plan, ++number)}});
+  auto part = [&](const exec::Segment& s, const std::string& robot) {
+    nlohmann::ordered_json j;
+    if (!robot.empty()) j["robot"] = robot;
+    j["requests"] = s.requests;
+    j["roots"] = s.roots;
+    j["executed"] = s.executed;
+    j["plan"] = io::plan_object_json(m.in.model, s.plan, ++number);
+    parts.push_back(std::move(j));
+  };
+  if (m.ex) {
+    for (const exec::Segment& s : m.ex->agenda()) part(s, "");
+  } else {
+    for (std::size_t i = 0; i < m.fleet->robots(); ++i)
+      for (uint32_t r : m.fleet->queue(i).requests)
+        if (const exec::Segment* s = m.fleet->plan_of(r)) part(*s, m.roster.robots[i].text);
+  }
   return parts.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::vector<std::string> Executive::world() const {
+  const Impl& m = *impl_;
+  m.need_started();
   std::vector<std::string> out;
-  for (lang::TermId a : impl_->live().world()) out.push_back(impl_->text(a));
+  for (lang::TermId a : m.ex ? m.ex->world() : m.fleet->world()) out.push_back(m.text(a));
   return out;
 }
 
@@ -426,20 +569,25 @@ std::vector<TaskKind> Executive::task_kinds() const {
   return out;
 }
 
-bool Executive::idle() const { return impl_->live().idle(); }
+bool Executive::idle() const {
+  impl_->need_started();
+  return impl_->ex ? impl_->ex->idle() : impl_->fleet->idle();
+}
 
 std::string Executive::report(const std::string& format, const std::string& title) const {
   const Impl& m = *impl_;
-  const exec::Executive& ex = m.live();
+  m.need_started();
   std::vector<exec::SimResult> runs(1);
   exec::SimResult& r = runs[0];
-  r.policy = static_cast<exec::Policy>(m.options.policy);
+  r.policy = m.ex ? static_cast<exec::Policy>(m.options.policy) : exec::Policy::PRIORITY;
   r.log = m.internal_log;
-  r.schedule = ex.schedule();
-  r.requests.assign(ex.requests().begin(), ex.requests().end());
+  r.schedule = m.ex ? m.ex->schedule() : m.fleet->schedule();
+  r.requests.assign(m.table().begin(), m.table().end());
   r.actions = m.executed;
-  r.final_world = ex.world();
-  r.stats = ex.stats();
+  r.final_world = m.ex ? m.ex->world() : m.fleet->world();
+  r.stats = m.ex ? m.ex->stats() : m.fleet->stats();
+  for (const auto& robot : m.roster.robots) r.robots.push_back(robot.text);
+  if (m.fleet) r.label = to_string(m.options.policy);
   const lang::TermStore& ts = *m.in.model.terms;
   if (format == "html") return io::run_html(ts, title, runs);
   if (format == "json") return io::run_json_text(ts, title, runs);
@@ -466,8 +614,11 @@ struct Simulation::Impl {
   std::string title;
   exec::SimOptions base;  // of the last run, for the yardstick
   std::vector<lang::TermId> tasks;
-  // The clairvoyant yardstick of the last run, worked out when a report needs it.
+  exec::Roster roster;  // of the last run; empty: one implicit robot
+  // The clairvoyant yardstick of the last run (one robot), worked out when a report needs it.
   mutable std::optional<exec::Clairvoyant> yardstick;
+  // With several robots: the lower bound under the first run's events.
+  std::optional<exec::FleetBound> bound;
   const exec::Clairvoyant& clairvoyant() const {
     if (!yardstick) {
       static const std::vector<exec::Event> no_events;
@@ -508,39 +659,92 @@ void Simulation::load_events_file(const std::string& path) {
 FunctionRegistry& Simulation::functions() { return impl_->in.registry; }
 std::vector<Diagnostic> Simulation::warnings() const { return impl_->in.warnings(); }
 
-std::vector<Simulation::Result> Simulation::run(const ExecutiveOptions& options, const std::vector<ExecPolicy>& policies) {
+namespace {
+
+Simulation::Result public_result(const lang::TermStore& ts, ExecPolicy policy, const exec::SimResult& r) {
+  Simulation::Result res;
+  res.policy = policy;
+  uint64_t seq = 0;
+  for (const auto& e : r.log)
+    res.log.push_back({++seq, e.time, exec::log_kind_name(e.kind), e.request, e.text, e.robot >= 0 ? r.robots[static_cast<std::size_t>(e.robot)] : ""});
+  res.schedule = to_public(ts, r.schedule);
+  for (std::size_t i = 0; i < r.schedule.entries.size(); ++i) {
+    for (uint32_t k : r.schedule.entries[i].robots) res.schedule.rows[i].robots.push_back(r.robots[k]);
+    int k = r.schedule.entries[i].robot;
+    if (k >= 0) res.schedule.rows[i].robot = r.robots[static_cast<std::size_t>(k)];
+  }
+  res.replans = r.stats.replans;
+  res.stopped = r.stopped;
+  return res;
+}
+
+}  // namespace
+
+std::vector<std::string> Simulation::robots() const {
+  Impl& m = *impl_;
+  const lang::ProblemPart& part = m.in.world_part();
+  exec::Roster roster;
+  m.in.guarded([&] { roster = exec::read_roster(*m.in.model.terms, m.in.model.problems.front(), part); });
+  std::vector<std::string> out;
+  for (const auto& r : roster.robots) out.push_back(r.text);
+  return out;
+}
+
+std::vector<Simulation::Result> Simulation::run(const ExecutiveOptions& options, const std::vector<ExecPolicy>& asked) {
   Impl& m = *impl_;
   const lang::ProblemPart& part = m.in.world_part();
   internal_options(options);  // rejects what the executive cannot do
+  lang::TermStore& ts = *m.in.model.terms;
+  m.in.guarded([&] { m.roster = exec::read_roster(ts, m.in.model.problems.front(), part, fold(options.robot_predicate)); });
+  std::vector<ExecPolicy> policies = asked;
+  if (policies.empty())
+    policies = m.roster.implicit() ? std::vector<ExecPolicy>{ExecPolicy::PRIORITY, ExecPolicy::ARRIVAL, ExecPolicy::JSHOP2}
+                                   : std::vector<ExecPolicy>{ExecPolicy::PRIORITY, ExecPolicy::ONE_ROBOT, ExecPolicy::QUICKEST_FINISH};
+  for (ExecPolicy p : policies) check_policy_fits(p, m.roster);
+  if (!m.roster.implicit() && options.order == RequestOrder::OPTIMAL)
+    api::throw_plain("--order optimal is for one robot; with several robots the requests go by the table's order");
+  std::vector<std::string> names;
+  for (const auto& r : m.roster.robots) names.push_back(r.text);
+  if (m.events) m.in.guarded([&] { exec::check_event_robots(*m.events, ts, names); });
   m.in.check();
   static const std::vector<exec::Event> no_events;
   const std::vector<exec::Event>& events = m.events ? m.events->events : no_events;
   std::vector<lang::TermId> tasks = options.submit_problem_tasks ? exec::task_atoms(part.tasks) : std::vector<lang::TermId>{};
   m.runs.clear();
   m.yardstick.reset();
+  m.bound.reset();
   m.tasks = tasks;
   std::vector<Result> out;
-  const lang::TermStore& ts = *m.in.model.terms;
+  const priority::PriorityTable* table = m.in.table ? &*m.in.table : nullptr;
+  const exec::Durations* durations = m.in.durations ? &*m.in.durations : nullptr;
+  search::SearchLimits limits{1, options.time_limit_seconds, options.node_limit, options.max_depth};
   for (ExecPolicy p : policies) {
-    exec::SimOptions so;
-    so.policy = static_cast<exec::Policy>(p);
-    so.order = options.order == RequestOrder::OPTIMAL ? exec::Order::OPTIMAL : exec::Order::TABLE;
-    so.preempt_rank = options.preempt_rank;
-    so.durations = m.in.durations ? &*m.in.durations : nullptr;
-    so.log = options.keep_log;
-    so.limits = search::SearchLimits{1, options.time_limit_seconds, options.node_limit, options.max_depth};
-    m.base = so;
-    m.runs.push_back(exec::simulate(m.in.model, m.in.functions, m.in.table ? &*m.in.table : nullptr, part.atoms, tasks, events, so));
-    const exec::SimResult& r = m.runs.back();
-    Result res;
-    res.policy = p;
-    uint64_t seq = 0;
-    for (const auto& e : r.log) res.log.push_back({++seq, e.time, exec::log_kind_name(e.kind), e.request, e.text});
-    res.schedule = to_public(ts, r.schedule);
-    res.replans = r.stats.replans;
-    res.stopped = r.stopped;
-    out.push_back(std::move(res));
+    if (m.roster.implicit()) {
+      exec::SimOptions so;
+      so.policy = static_cast<exec::Policy>(p);
+      so.order = options.order == RequestOrder::OPTIMAL ? exec::Order::OPTIMAL : exec::Order::TABLE;
+      so.preempt_rank = options.preempt_rank;
+      so.durations = durations;
+      so.log = options.keep_log;
+      so.limits = limits;
+      m.base = so;
+      m.runs.push_back(exec::simulate(m.in.model, m.in.functions, table, part.atoms, tasks, events, so));
+    } else {
+      exec::FleetSimOptions fo;
+      fo.policy = p == ExecPolicy::QUICKEST_FINISH ? exec::FleetPolicy::QUICKEST_FINISH : exec::FleetPolicy::PRIORITY;
+      fo.preempt_rank = p == ExecPolicy::QUICKEST_FINISH ? 0 : options.preempt_rank;
+      fo.durations = durations;
+      fo.log = options.keep_log;
+      fo.limits = limits;
+      fo.record_worlds = m.runs.empty();  // the bound needs the first run's arrivals
+      exec::Roster roster = m.roster;
+      if (p == ExecPolicy::ONE_ROBOT) roster.robots.resize(1);
+      m.runs.push_back(exec::simulate_fleet(m.in.model, m.in.functions, table, roster, part.atoms, tasks, events, fo));
+      if (p == ExecPolicy::ONE_ROBOT) m.runs.back().label = "one robot (" + roster.robots.front().text + ")";
+    }
+    out.push_back(public_result(ts, p, m.runs.back()));
   }
+  if (!m.roster.implicit() && !m.runs.empty()) m.bound = exec::fleet_bound(m.in.model, m.in.functions, m.roster, m.runs.front(), durations, limits);
   m.title = m.in.model.problems.front().name + " / " + (m.events ? m.events->name : std::string("no events"));
   return out;
 }
@@ -550,10 +754,11 @@ std::string Simulation::report(const std::string& format) const {
   const lang::TermStore& ts = *m.in.model.terms;
   std::string events_name = m.events ? m.events->name : "";
   if (format != "html" && format != "json" && format != "text") api::throw_plain("unknown report format '" + format + "' (text, json or html)");
-  const exec::Clairvoyant* y = m.runs.empty() ? nullptr : &m.clairvoyant();
-  if (format == "html") return io::run_html(ts, m.title, m.runs, y);
-  if (format == "json") return io::run_json_text(ts, events_name, m.runs, y);
-  if (format == "text") return io::run_text(ts, events_name, m.runs, y);
+  const exec::Clairvoyant* y = m.runs.empty() || !m.roster.implicit() ? nullptr : &m.clairvoyant();
+  const exec::FleetBound* b = m.bound ? &*m.bound : nullptr;
+  if (format == "html") return io::run_html(ts, m.title, m.runs, y, b);
+  if (format == "json") return io::run_json_text(ts, events_name, m.runs, y, b);
+  if (format == "text") return io::run_text(ts, events_name, m.runs, y, b);
   api::throw_plain("unknown report format '" + format + "' (text, json or html)");
 }
 

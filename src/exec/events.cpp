@@ -93,14 +93,27 @@ public:
     return e;
   }
 
-  // What may follow the event's subject: `:deadline D` once, for a request only.
+  // What may follow the event's subject: `:deadline D` once, for a request only;
+  // `:robot NAME` once, for a failure or a change.
   void options(const NodeRef& n, Event& e) {
     for (std::size_t i = 3; i < n.size(); i += 2) {
       NodeRef key = n[i];
       bool may_have_deadline = e.kind == EventKind::REQUEST && e.deadline < 0;
-      if (!may_have_deadline || !key.is_symbol(":deadline"))
-        expected(key, may_have_deadline ? "':deadline time' or ')' closing the request at time " + time_text(e.time)
-                                        : "')' closing the event at time " + time_text(e.time));
+      bool may_name_robot = e.kind != EventKind::REQUEST && e.robot == 0;
+      if (may_name_robot && key.is_symbol(":robot")) {
+        if (i + 1 >= n.size()) missing(n, "the robot's name after ':robot'");
+        NodeRef name = n[i + 1];
+        if (!name.is_symbol() || !is_name(name)) expected(name, "a robot's name");
+        e.robot = terms_.symbol(terms_.symbols().intern(name.folded()));
+        e.robot_pos = name.pos();
+        continue;
+      }
+      if (!may_have_deadline || !key.is_symbol(":deadline")) {
+        std::string what = may_have_deadline ? "':deadline time' or ')' closing the request at time " + time_text(e.time)
+                           : may_name_robot  ? "':robot name' or ')' closing the event at time " + time_text(e.time)
+                                             : "')' closing the event at time " + time_text(e.time);
+        expected(key, what);
+      }
       if (i + 1 >= n.size()) missing(n, "the time of the deadline after ':deadline'");
       NodeRef due = n[i + 1];
       if (!due.is_number() || !std::isfinite(due.number())) expected(due, "a deadline (the time the request should be done by)");
@@ -200,6 +213,18 @@ EventsFile read_events_file(const std::string& path, lang::TermStore& terms) {
 
 EventsFile read_events_text(std::string name, std::string text, lang::TermStore& terms) {
   return read_events(sexpr::read_string(std::move(name), std::move(text)), terms);
+}
+
+void check_event_robots(const EventsFile& events, const lang::TermStore& terms, const std::vector<std::string>& robots) {
+  for (const Event& e : events.events) {
+    if (e.robot == 0) continue;
+    std::string name = lang::term_text(terms, e.robot);
+    if (std::find(robots.begin(), robots.end(), name) != robots.end()) continue;
+    if (robots.empty()) diag::fail(e.robot_pos, "expected no ':robot' (the problem names no robots: it has one implicit robot), found '" + name + "'");
+    std::string list;
+    for (const auto& r : robots) list += (list.empty() ? "" : ", ") + r;
+    diag::fail(e.robot_pos, "expected one of the problem's robots (" + list + "), found '" + name + "'");
+  }
 }
 
 void check_events(const EventsFile& events, const lang::Model& model, diag::DiagnosticSink& sink) {

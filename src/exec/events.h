@@ -34,6 +34,11 @@ struct Event {
   double deadline = -1.0;       // REQUEST: when it should be done by (absolute time); -1: none
   lang::SymbolId op = 0;        // FAIL: the operator name, e.g. !vacuum
   WorldChange change;           // FAIL, CHANGE
+  // FAIL, CHANGE with `:robot NAME`: the robot it concerns (FAIL: only that robot's next
+  // action of the operator fails). 0: none named. Checked against the problem's robots
+  // when the run starts (check_event_robots()).
+  lang::TermId robot = 0;
+  diag::SourcePos robot_pos;
   diag::SourcePos pos;
 };
 
@@ -57,6 +62,11 @@ EventsFile read_events_text(std::string name, std::string text, lang::TermStore&
 lang::TermId read_task_text(const lang::Model& model, lang::TermStore& terms, std::string source, std::string text);
 // One ground atom given as text, e.g. "(blocked kitchen)". Throws diag::InputError.
 lang::TermId read_atom_text(lang::TermStore& terms, std::string source, std::string text);
+
+// Every robot an event names is one of `robots` (the problem's, as text); else an input
+// error at the name: "ev.events:4:40: error: expected one of the problem's robots (r1, r2),
+// found 'r9'".
+void check_event_robots(const EventsFile& events, const lang::TermStore& terms, const std::vector<std::string>& robots);
 
 // Warns about events for another domain, requests that name no task of the domain,
 // and failures of operators the domain does not have.

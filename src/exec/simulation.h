@@ -33,6 +33,7 @@ struct ExecutedAction {
   uint32_t request = 0;
   bool failed = false;
   std::vector<lang::TermId> world_before;  // with record_worlds
+  int robot = -1;                          // with several robots: the one that ran it (roster index)
 };
 
 struct SimResult {
@@ -45,6 +46,11 @@ struct SimResult {
   std::vector<lang::TermId> final_world;
   Executive::Stats stats;
   bool stopped = false;  // hit max_actions
+  // With several robots (exec/fleet_simulation.h): their names, the roster's order; and
+  // the world each request arrived in (with record_worlds), by request id. Empty for
+  // the one-robot executive.
+  std::vector<std::string> robots;
+  std::vector<std::vector<lang::TermId>> arrival_worlds;
 };
 
 // The task atoms of a problem's task list, in textual order: its requests at time 0.

@@ -55,7 +55,9 @@ Reply json_reply(int status, const json& j) {
 int state_status(const StateError& e) {
   switch (e.kind()) {
     case StateError::Kind::UNKNOWN_REQUEST:
-    case StateError::Kind::UNKNOWN_ACTION: return 404;
+    case StateError::Kind::UNKNOWN_ACTION:
+    case StateError::Kind::UNKNOWN_ROBOT: return 404;
+    case StateError::Kind::ROBOT_NEEDED: return 400;
     case StateError::Kind::NOT_RUNNING: return 409;
     case StateError::Kind::RETIRED: return 410;
     case StateError::Kind::NOT_STARTED: return 503;

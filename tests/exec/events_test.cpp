@@ -142,7 +142,7 @@ TEST(Events, RejectsBadDeadlinesWithWholeMessages) {
       {"(defevents m home (at 5 (open_tv tv) :deadline 9 :deadline 10))", "ev.events:1:50: error: expected ')' closing the event at time 5, found symbol ':deadline'\n"
                                                                           "  (defevents m home (at 5 (open_tv tv) :deadline 9 :deadline 10))\n"
                                                                           "                                                   ^\n"},
-      {"(defevents m home (at 5 (change (add (dirty hall))) :deadline 9))", "ev.events:1:53: error: expected ')' closing the event at time 5, found symbol ':deadline'\n"
+      {"(defevents m home (at 5 (change (add (dirty hall))) :deadline 9))", "ev.events:1:53: error: expected ':robot name' or ')' closing the event at time 5, found symbol ':deadline'\n"
                                                                             "  (defevents m home (at 5 (change (add (dirty hall))) :deadline 9))\n"
                                                                             "                                                      ^\n"},
   };

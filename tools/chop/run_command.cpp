@@ -20,6 +20,7 @@ struct RunArgs {
   std::string order = "table";
   std::string output;
   int preempt_rank = 1;
+  std::string robot_predicate = "robot";
   std::vector<std::string> plugins;
   CLI::App* app = nullptr;
 };
@@ -44,6 +45,7 @@ int replay(const RunArgs& a) {
     if (!load_plugins(a.plugins, ex.functions())) return USAGE_ERROR;
     ExecutiveOptions options;
     options.preempt_rank = a.preempt_rank;
+    options.robot_predicate = a.robot_predicate;
     ex.start(options);
     serve::JournalContents journal = serve::read_journal(a.journal);
     if (journal.torn_tail) std::fprintf(stderr, "%s: warning: the last line was written only in part; it is left out\n", a.journal.c_str());
@@ -84,6 +86,10 @@ Command run_command() {
         ->check(CLI::IsMember({"table", "optimal"}))
         ->default_str("table");
     a->app->add_option("--preempt-rank", a->preempt_rank, "Categories with this rank or better preempt the running task (0: none)")->default_str("1");
+    a->app->add_option("--robot-predicate", a->robot_predicate,
+                       "The robots are the objects named by (PREDICATE NAME) atoms of the initial state; with them, the requests are "
+                       "shared among the robots (docs/fleet.md) and the baselines are one robot and quickest-finish, with a lower bound")
+        ->default_str("robot");
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->footer("Exit codes: 0 every request done, 1 some request impossible (the priority run), 20 input error, 21 planning error.");
   };
@@ -109,6 +115,7 @@ Command run_command() {
     if (!load_plugins(a->plugins, sim.functions())) return USAGE_ERROR;
     ExecutiveOptions options;
     options.preempt_rank = a->preempt_rank;
+    options.robot_predicate = a->robot_predicate;
     options.order = a->order == "optimal" ? RequestOrder::OPTIMAL : RequestOrder::TABLE;
     std::vector<Simulation::Result> runs;
     try {
