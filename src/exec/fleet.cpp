@@ -82,6 +82,10 @@ bool Fleet::idle() const {
   return std::none_of(queues_.begin(), queues_.end(), [](const RobotQueue& q) { return q.running.has_value(); });
 }
 
+bool Fleet::waiting_without_robot() const {
+  return std::any_of(open_.begin(), open_.end(), [&](uint32_t r) { return requests_[r].robot < 0 && !locked(r); });
+}
+
 bool Fleet::locked(uint32_t r) const {
   return std::any_of(queues_.begin(), queues_.end(), [r](const RobotQueue& q) { return q.running && q.running->request == r; });
 }
@@ -189,10 +193,6 @@ std::optional<NextAction> Fleet::next_action(std::size_t robot, double time) {
   now_ = std::max(now_, time);
   if (options_.base.replan_every_action) dirty_ = true;
   const Robot& self = roster_.robots[robot];
-  // A robot with nothing to do while some request has no robot: share out again (the
-  // request may plan now; or, nothing running any more, it is found impossible).
-  if (rq.requests.empty() && std::any_of(open_.begin(), open_.end(), [&](uint32_t r) { return requests_[r].robot < 0 && !locked(r); }))
-    dirty_ = true;
   bool fresh = false;  // the plan was made in this call, from the world as it is
   for (int guard = 0; guard < 100000; ++guard) {
     finish_requests(robot, time);
@@ -261,8 +261,9 @@ void Fleet::action_done(std::size_t robot, double time) {
       rq.requests.insert(rq.requests.begin(), r);
     }
   }
-  // A request taken from this robot (preempted, cancelled) waited for this action to end.
-  if (rq.current != static_cast<int>(r)) dirty_ = true;
+  // A request taken from this robot (preempted, cancelled) waited for this action to end;
+  // one that planned for no robot may plan in the world this action leaves.
+  if (rq.current != static_cast<int>(r) || waiting_without_robot()) dirty_ = true;
   finish_requests(robot, time);
   retire_finished();
 }

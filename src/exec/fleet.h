@@ -144,6 +144,7 @@ private:
   void retire_finished();
   bool before(const Request& a, const Request& b) const;
   bool locked(uint32_t request) const;  // an action of it is running
+  bool waiting_without_robot() const;   // an open request planned for no robot at the last replan
   double duration_of(lang::TermId action, double cost) const;
   std::string text(lang::TermId t) const;
   std::string replan_summary(const std::vector<uint32_t>& order) const;

@@ -42,6 +42,8 @@ public:
       : domain_(model.domain), terms_(*model.terms), state_(terms_), engine_(domain_, terms_, functions, state_), compat_(compat) {}
 
   ValidationResult run(const std::vector<TermId>& atoms, const PlanListing& plan, uint32_t part, const lang::Expr* goal, uint32_t goal_vars);
+  // The atoms the replayed steps removed (false) and added (true), in order.
+  const std::vector<std::pair<TermId, bool>>& changes() const { return changes_; }
 
 private:
   struct Level {
@@ -50,8 +52,13 @@ private:
     uint32_t frame = 0;
     logic::Engine::Mark head_mark{};
     std::size_t state_mark = 0;
+    std::size_t changes_mark = 0;
     double cost = 0.0;
   };
+  void undo(const Level& lv) {
+    state_.undo_to(lv.state_mark);
+    changes_.resize(lv.changes_mark);
+  }
 
   // Notes why step `i` failed, keeping the furthest step and, there, the furthest reason.
   void fail(uint32_t i, StepProblem p, std::string detail = {}) {
@@ -78,6 +85,7 @@ private:
   state::State state_;
   logic::Engine engine_;
   Compat compat_;
+  std::vector<std::pair<TermId, bool>> changes_;
   bool failed_ = false;
   uint32_t worst_step_ = 0;
   StepProblem worst_ = StepProblem::NONE;
@@ -101,11 +109,11 @@ bool Replay::apply_atom(TermId atom, bool adding, bool protection) {
     return true;
   }
   if (adding) {
-    state_.add(atom);
+    if (state_.add(atom)) changes_.emplace_back(atom, true);
     return true;
   }
   if (state_.protection(atom) > 0) return false;
-  state_.remove(atom);
+  if (state_.remove(atom)) changes_.emplace_back(atom, false);
   return true;
 }
 
@@ -202,20 +210,21 @@ bool Replay::apply_from_prior_state(const lang::Operator& op, uint32_t frame) {
 
 bool Replay::apply(uint32_t i, const lang::Operator& op, Level& lv) {
   lv.state_mark = state_.mark();
+  lv.changes_mark = changes_.size();
   try {
     bool applied = op.effects_from_prior_state ? apply_from_prior_state(op, lv.frame) : apply_list(op.del, lv.frame, false) && apply_list(op.add, lv.frame, true);
     if (!applied) {
-      state_.undo_to(lv.state_mark);
+      undo(lv);
       fail(i, StepProblem::PROTECTED);
       return false;
     }
     lv.cost = engine_.eval_number(op.cost, lv.frame, "the operator's cost");
   } catch (const EffectFailure& ef) {
-    state_.undo_to(lv.state_mark);
+    undo(lv);
     fail(i, StepProblem::BAD_EFFECT, ef.detail);
     return false;
   } catch (const logic::EvalError& ee) {
-    state_.undo_to(lv.state_mark);
+    undo(lv);
     fail(i, StepProblem::BAD_EFFECT, ee.what());
     return false;
   }
@@ -323,7 +332,7 @@ ValidationResult Replay::run(const std::vector<TermId>& atoms, const PlanListing
     auto i = static_cast<uint32_t>(levels.size() - 1);
     Level& lv = levels.back();
     sum -= lv.cost;
-    state_.undo_to(lv.state_mark);
+    undo(lv);
     const lang::Operator& op = domain_.operators[(*lv.ops)[lv.alt]];
     bool found = false;
     while (true) {
@@ -374,6 +383,19 @@ ValidationResult Validator::validate_part(const std::vector<TermId>& atoms, cons
                                           uint32_t goal_vars) const {
   Replay replay(model_, functions_, compat_);
   return replay.run(atoms, plan, part, goal, goal_vars);
+}
+
+ActionReplay Validator::replay_action(const std::vector<TermId>& atoms, TermId action) const {
+  Replay replay(model_, functions_, compat_);
+  ActionReplay out;
+  PlanListing one;
+  one.actions = {action};
+  ValidationResult r = replay.run(atoms, one, 0, nullptr, 0);
+  out.applies = r.valid;
+  out.message = r.message;
+  if (r.valid)
+    for (const auto& [atom, added] : replay.changes()) (added ? out.added : out.deleted).push_back(atom);
+  return out;
 }
 
 ValidationResult Validator::validate(const lang::Problem& problem, const PlanListing& plan) const {

@@ -45,6 +45,14 @@ struct ValidationResult {
   std::string message;      // invalid: "step 7 (!vacuum kitchen): precondition does not hold"
 };
 
+// One action replayed from a state: whether it applies there, and what its deletions
+// removed and its additions added (each atom that changed, in order).
+struct ActionReplay {
+  bool applies = false;
+  std::string message;  // does not apply: why
+  std::vector<lang::TermId> deleted, added;
+};
+
 class Validator {
 public:
   // compat JSHOP2: forall effects are applied as JSHOP2 1.0.3 applies them (the plans
@@ -58,6 +66,10 @@ public:
   // `goal`, when given, must hold in the final state.
   ValidationResult validate_part(const std::vector<lang::TermId>& atoms, const PlanListing& plan, uint32_t part = 0, const lang::Expr* goal = nullptr,
                                  uint32_t goal_vars = 0) const;
+
+  // `action` replayed from `atoms` (a concurrent run's checker applies the deletions and
+  // the additions at different times).
+  ActionReplay replay_action(const std::vector<lang::TermId>& atoms, lang::TermId action) const;
 
 private:
   const lang::Model& model_;

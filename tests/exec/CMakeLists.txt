@@ -12,3 +12,7 @@ chop_add_test(exec_online_order_test online_order_test.cpp ${PROJECT_SOURCE_DIR}
 target_include_directories(exec_online_order_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 chop_add_test(exec_public_test public_executive_test.cpp)
 add_dependencies(exec_online_order_test chop_tool)
+# Several robots: the concurrency rule, the allocation, the public executive with robots,
+# single-robot output unchanged (tests/exec/golden), every run replayed by fleet_replay.h.
+chop_add_test(exec_fleet_test fleet_test.cpp)
+add_dependencies(exec_fleet_test chop_tool)
