@@ -49,3 +49,12 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 add_executable(serve_bench serve_bench.cpp)
 target_link_libraries(serve_bench PRIVATE PkgConfig::CPP_HTTPLIB Threads::Threads chop_warnings)
+
+# Several robots: 1,000 random care-home mornings with 1, 2 and 3 robots, chop's fleet
+# policy against quickest-finish and the lower bound, every run replayed against the
+# concurrency rule by the tests' independent checker; and the replan time with 3 robots
+# and 30 open requests (bench/fleet_bench.cpp).
+add_executable(fleet_bench fleet_bench.cpp gen/carehome.cpp)
+target_link_libraries(fleet_bench PRIVATE chop::chop chop_warnings)
+target_include_directories(fleet_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(fleet_bench PRIVATE CHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,20 +3,21 @@
 //
 // The relaxation:
 //  - each request starts the moment it arrives, on whichever robot that can do it has the
-//    shortest plan for it from any place that robot could stand at (every place the
-//    position predicate, e.g. `(at ROBOT PLACE)`, names in the initial world, and every
-//    place those share an atom with, such as the rooms of a distance table), holding
-//    what that robot holds at the arrival, in the world as it was when the request
-//    arrived; this is p, its shortest time;
+//    shortest plan for it, the robot as it started the morning (what it can do, free
+//    hands) but standing at any place a robot can start a request from: where a robot
+//    starts the morning, or any place some request's plan takes a robot to (a robot may
+//    be called away there at an action boundary); in the world as it was when the
+//    request arrived. This is p, the request's shortest time;
 //  - and the k robots work as one machine k times as fast, always on the request with the
 //    shortest remaining time (preemptive SRPT, optimal for the total response on one
 //    machine), which no k robots can beat.
 // The total response of any schedule is at least both the sum of the p's and that
 // machine's total; the bound is the larger. Per category the bound is the sum of the
-// category's p's. It holds for any policy when a request's plan depends on the world only
-// through where its robot stands and what the request's own events change (true of
-// examples/carehome and of bench/fleet_bench's mornings: no request moves what another
-// needs); a failure only lengthens a schedule, so the bound holds with failures too.
+// category's p's. It holds for any schedule in which robots move only to serve requests
+// and a request's plan depends on the world only through where its robot stands and
+// what the request's own events change (true of examples/carehome and of
+// bench/fleet_bench's mornings: no request moves what another needs); a failure only
+// lengthens a schedule, so the bound holds with failures too.
 #pragma once
 
 #include <string>
