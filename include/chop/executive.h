@@ -148,6 +148,7 @@ struct RequestInfo {
   uint32_t actions = 0, failures = 0, preemptions = 0;
   std::string robot;                // with several robots: the one it is given to now, if any
   std::vector<std::string> robots;  // with several robots: those that ran its actions
+  std::string pinned;               // with several robots: the only one that may serve it, if submitted so
 };
 
 // One line of the executive's log.
@@ -275,8 +276,9 @@ public:
   // `deadline` (the executive's clock, like `time`) is when it should be done by: the
   // schedule says whether it was met and by how much, and RequestOrder::OPTIMAL orders
   // by least lateness first. A deadline that is negative or not a number throws chop::Error.
+  // With several robots, `robot` pins the request to that robot: only it may serve it.
   uint32_t submit(const std::string& task, std::optional<double> time = std::nullopt, const std::string& source = "request",
-                  std::optional<double> deadline = std::nullopt);
+                  std::optional<double> deadline = std::nullopt, const std::string& robot = "");
   // Cancels a request that has not finished; returns false when it had (done, impossible
   // or cancelled, retired or not). An action of it that is running goes on until it is reported; nothing
   // more is done for it.

@@ -278,6 +278,7 @@ struct Executive::Impl {
     r.preemptions = q.preemptions;
     r.robot = exec::is_finished(q.status) ? "" : robot_name(q.robot);
     r.robots = robot_names(q.robots);
+    r.pinned = robot_name(q.pinned);
     return r;
   }
 
@@ -367,9 +368,11 @@ bool Executive::started() const { return impl_->started(); }
 const ExecutiveOptions& Executive::options() const { return impl_->options; }
 std::vector<Diagnostic> Executive::warnings() const { return impl_->in.warnings(); }
 
-uint32_t Executive::submit(const std::string& task, std::optional<double> time, const std::string& source, std::optional<double> deadline) {
+uint32_t Executive::submit(const std::string& task, std::optional<double> time, const std::string& source, std::optional<double> deadline,
+                           const std::string& robot) {
   Impl& m = *impl_;
   m.need_started();
+  int pinned = robot.empty() ? -1 : static_cast<int>(m.slot(robot, "submit"));
   lang::TermId t = 0;
   m.in.guarded([&] { t = exec::read_task_text(m.in.model, *m.in.model.terms, source, task); });
   if (deadline && !(*deadline >= 0 && std::isfinite(*deadline))) {
@@ -383,7 +386,7 @@ uint32_t Executive::submit(const std::string& task, std::optional<double> time, 
     throw Error(std::move(d));
   }
   double due = deadline ? *deadline : -1.0;
-  return m.ex ? m.ex->submit(t, m.at(time), due) : m.fleet->submit(t, m.at(time), due);
+  return m.ex ? m.ex->submit(t, m.at(time), due) : m.fleet->submit(t, m.at(time), due, pinned);
 }
 
 bool Executive::cancel(uint32_t request, std::optional<double> time) {

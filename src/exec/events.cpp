@@ -94,12 +94,12 @@ public:
   }
 
   // What may follow the event's subject: `:deadline D` once, for a request only;
-  // `:robot NAME` once, for a failure or a change.
+  // `:robot NAME` once.
   void options(const NodeRef& n, Event& e) {
     for (std::size_t i = 3; i < n.size(); i += 2) {
       NodeRef key = n[i];
       bool may_have_deadline = e.kind == EventKind::REQUEST && e.deadline < 0;
-      bool may_name_robot = e.kind != EventKind::REQUEST && e.robot == 0;
+      bool may_name_robot = e.robot == 0;
       if (may_name_robot && key.is_symbol(":robot")) {
         if (i + 1 >= n.size()) missing(n, "the robot's name after ':robot'");
         NodeRef name = n[i + 1];
@@ -109,9 +109,10 @@ public:
         continue;
       }
       if (!may_have_deadline || !key.is_symbol(":deadline")) {
-        std::string what = may_have_deadline ? "':deadline time' or ')' closing the request at time " + time_text(e.time)
-                           : may_name_robot  ? "':robot name' or ')' closing the event at time " + time_text(e.time)
-                                             : "')' closing the event at time " + time_text(e.time);
+        std::string what = may_have_deadline && may_name_robot ? "':deadline time', ':robot name' or ')' closing the request at time " + time_text(e.time)
+                           : may_have_deadline                 ? "':deadline time' or ')' closing the request at time " + time_text(e.time)
+                           : may_name_robot                    ? "':robot name' or ')' closing the " + std::string(e.kind == EventKind::REQUEST ? "request" : "event") + " at time " + time_text(e.time)
+                                                               : "')' closing the " + std::string(e.kind == EventKind::REQUEST ? "request" : "event") + " at time " + time_text(e.time);
         expected(key, what);
       }
       if (i + 1 >= n.size()) missing(n, "the time of the deadline after ':deadline'");

@@ -34,8 +34,9 @@ struct Event {
   double deadline = -1.0;       // REQUEST: when it should be done by (absolute time); -1: none
   lang::SymbolId op = 0;        // FAIL: the operator name, e.g. !vacuum
   WorldChange change;           // FAIL, CHANGE
-  // FAIL, CHANGE with `:robot NAME`: the robot it concerns (FAIL: only that robot's next
-  // action of the operator fails). 0: none named. Checked against the problem's robots
+  // With `:robot NAME`: the robot it concerns (REQUEST: only that robot may serve it;
+  // FAIL: only that robot's next action of the operator fails; CHANGE: for the log). 0:
+  // none named. Checked against the problem's robots
   // when the run starts (check_event_robots()).
   lang::TermId robot = 0;
   diag::SourcePos robot_pos;

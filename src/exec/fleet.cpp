@@ -86,10 +86,11 @@ bool Fleet::before(const Request& a, const Request& b) const {
   return a.id < b.id;
 }
 
-uint32_t Fleet::submit(TermId task, double time, double deadline) {
+uint32_t Fleet::submit(TermId task, double time, double deadline, int pinned) {
   now_ = std::max(now_, time);
   Request r;
   r.task = task;
+  r.pinned = pinned;
   r.arrival = time;
   r.deadline = deadline;
   r.work = {task};
@@ -107,6 +108,7 @@ uint32_t Fleet::submit(TermId task, double time, double deadline) {
   }
   if (detail.empty()) detail = " [not in the priority table]";
   if (deadline >= 0) detail += ", deadline " + fmt_time(deadline);
+  if (pinned >= 0) detail += ", for " + roster_.robots[static_cast<std::size_t>(pinned)].text + " only";
   uint32_t id = requests_.add(std::move(r)).id;
   add_log(time, LogKind::ARRIVE, static_cast<int>(id), text(task) + " arrives" + detail);
   if (!is_task_term(ts, task)) {

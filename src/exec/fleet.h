@@ -83,7 +83,8 @@ public:
   Fleet(const lang::Model& model, const logic::FunctionTable& functions, const priority::PriorityTable* table, Roster roster,
         std::vector<lang::TermId> initial_world, FleetOptions options = {});
 
-  uint32_t submit(lang::TermId task, double time, double deadline = -1.0);
+  // `pinned` (a roster index, -1: none): only that robot may serve the request.
+  uint32_t submit(lang::TermId task, double time, double deadline = -1.0, int pinned = -1);
   // The world changed on its own; `robot` (or -1) is the robot the change concerns, for the log.
   void change_world(const WorldChange& change, double time, int robot = -1);
   // At robot `robot`'s action boundary: replans if needed and starts its next action;

@@ -170,7 +170,9 @@ std::string Fleet::failure_reason(uint32_t r, const std::vector<Projection>& lan
 std::optional<std::size_t> Fleet::soonest(uint32_t r, const std::vector<Projection>& lanes, std::vector<std::optional<Candidate>>& found) {
   found.assign(lanes.size(), std::nullopt);
   std::optional<std::size_t> best;
+  const int pinned = requests_[r].pinned;
   for (std::size_t i = 0; i < lanes.size(); ++i) {
+    if (pinned >= 0 && static_cast<int>(i) != pinned) continue;
     found[i] = plan_for(r, i, lanes[i]);
     if (!found[i]) continue;
     if (!best || lanes[i].free_at + found[i]->duration < lanes[*best].free_at + found[*best]->duration - 1e-9) best = i;

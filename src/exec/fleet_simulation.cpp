@@ -68,7 +68,7 @@ SimResult simulate_fleet(const lang::Model& model, const logic::FunctionTable& f
   auto apply_event = [&](const Event& e) {
     switch (e.kind) {
       case EventKind::REQUEST:
-        fleet.submit(e.task, e.time, e.deadline);
+        fleet.submit(e.task, e.time, e.deadline, roster.find(e.robot));
         if (options.record_worlds) out.arrival_worlds.push_back(fleet.world());
         break;
       case EventKind::CHANGE: fleet.change_world(e.change, e.time, roster.find(e.robot)); break;

@@ -50,6 +50,7 @@ struct Request {
   // first did (indices into the roster), and the robot it is given to now (-1: none).
   std::vector<uint32_t> robots;
   int robot = -1;
+  int pinned = -1;  // the only robot that may serve it (-1: any)
 };
 
 // The requests an executive holds, by id: every unfinished one, and the finished ones not

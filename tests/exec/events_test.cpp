@@ -96,7 +96,7 @@ TEST(Events, RejectsWithWholeMessages) {
       {"(defevents m home (at 3 (change)))", "ev.events:1:25: error: expected '(add atoms...)' or '(del atoms...)' before ')' closing this list\n"
                                              "  (defevents m home (at 3 (change)))\n"
                                              "                          ^\n"},
-      {"(defevents m home (at 3 (x) (y)))", "ev.events:1:29: error: expected ':deadline time' or ')' closing the request at time 3, found a list\n"
+      {"(defevents m home (at 3 (x) (y)))", "ev.events:1:29: error: expected ':deadline time', ':robot name' or ')' closing the request at time 3, found a list\n"
                                             "  (defevents m home (at 3 (x) (y)))\n"
                                             "                              ^\n"},
       {"(defevents m home) (more)", "ev.events:1:20: error: expected the end of the file after the events, found a list\n"
@@ -136,10 +136,10 @@ TEST(Events, RejectsBadDeadlinesWithWholeMessages) {
       {"(defevents m home (at 5 (open_tv tv) :deadline 3))", "ev.events:1:48: error: expected a deadline at or after the request's arrival at 5, found number 3\n"
                                                              "  (defevents m home (at 5 (open_tv tv) :deadline 3))\n"
                                                              "                                                 ^\n"},
-      {"(defevents m home (at 5 (open_tv tv) :due 9))", "ev.events:1:38: error: expected ':deadline time' or ')' closing the request at time 5, found symbol ':due'\n"
+      {"(defevents m home (at 5 (open_tv tv) :due 9))", "ev.events:1:38: error: expected ':deadline time', ':robot name' or ')' closing the request at time 5, found symbol ':due'\n"
                                                         "  (defevents m home (at 5 (open_tv tv) :due 9))\n"
                                                         "                                       ^\n"},
-      {"(defevents m home (at 5 (open_tv tv) :deadline 9 :deadline 10))", "ev.events:1:50: error: expected ')' closing the event at time 5, found symbol ':deadline'\n"
+      {"(defevents m home (at 5 (open_tv tv) :deadline 9 :deadline 10))", "ev.events:1:50: error: expected ':robot name' or ')' closing the request at time 5, found symbol ':deadline'\n"
                                                                           "  (defevents m home (at 5 (open_tv tv) :deadline 9 :deadline 10))\n"
                                                                           "                                                   ^\n"},
       {"(defevents m home (at 5 (change (add (dirty hall))) :deadline 9))", "ev.events:1:53: error: expected ':robot name' or ')' closing the event at time 5, found symbol ':deadline'\n"

@@ -205,6 +205,17 @@ TEST(FleetAllocation, AnEmergencyPreemptsALowerRequestAtTheRobotsNextBoundary) {
   EXPECT_TRUE(c.actions_of(r, "r1").empty());
 }
 
+TEST(FleetAllocation, APinnedRequestGoesToItsRobotOnly) {
+  // r1 stands beside the lamp, r2 far away; the request says r2.
+  Case c(problem("(robot r1) (robot r2) (at r1 room1) (at r2 dock) (device lamp room1)", ""),
+         "(defevents e carehome (at 1 (switch_on lamp) :robot r2) (at 2 (switch_on lamp)))");
+  exec::SimResult r = c.run();
+  ASSERT_EQ(r.requests.size(), 2u);
+  EXPECT_EQ(r.requests[0].robots, (std::vector<uint32_t>{1}));
+  EXPECT_EQ(r.requests[1].robots, (std::vector<uint32_t>{0}));
+  EXPECT_EQ(c.actions_of(r, "r2"), (std::vector<std::string>{"(!go r2 dock room1)", "(!open r2 lamp)"}));
+}
+
 TEST(FleetAllocation, ARobotThatCannotDoATaskNeverGetsIt) {
   Case c(read_file(carehome("problem.jshop")), read_file(carehome("morning.events")));
   for (exec::FleetPolicy p : {exec::FleetPolicy::PRIORITY, exec::FleetPolicy::QUICKEST_FINISH}) {
