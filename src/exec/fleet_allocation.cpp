@@ -20,6 +20,7 @@ struct Fleet::Projection {
   World world{{}};
   double free_at = 0.0;
   bool has_steps = false;    // work with steps is queued: the world will have moved
+  mutable int64_t state = -1;  // the memo's id of `world`, once asked (-1: not yet)
   int kept_rank = INT_MAX;   // rank of the current request it keeps (INT_MAX: none)
 };
 
@@ -98,7 +99,8 @@ std::optional<Fleet::Candidate> Fleet::plan_for(uint32_t r, std::size_t robot, c
   lang::TaskTree alone = list_tree(true), whole = list_tree(true);
   alone.children.push_back(work_tree(ts, work));
   whole.children.push_back(atom_tree(ts, q.task, false));
-  uint32_t state = memo_.state_id(lane.world.atoms());
+  if (lane.state < 0) lane.state = memo_.state_id(lane.world.atoms());
+  const auto state = static_cast<uint32_t>(lane.state);
   uint32_t work_id = memo_.work_id(alone, partial ? &whole.children.front() : nullptr);
   const priority::TimerMemo::Run* run = memo_.find(state, work_id);
   if (run) {
@@ -149,6 +151,7 @@ void Fleet::give(uint32_t r, std::size_t robot, Candidate c, Projection& lane) {
   Request& q = requests_[r];
   if (c.whole) q.work = {q.task};
   lane.world = World(std::move(c.after));
+  lane.state = -1;
   lane.free_at += c.duration;
   if (!c.segment.plan.steps.empty()) lane.has_steps = true;
   plans_[r] = std::move(c.segment);
@@ -194,6 +197,7 @@ bool Fleet::keep_running_plan(std::size_t robot, Projection& lane) {
     if (fx) lane.world.apply(fx->changes);
     lane.free_at += duration_of(step.action, step.cost);
   }
+  lane.state = -1;
   if (s.plan.steps.size() > s.executed + 1) lane.has_steps = true;
   lane.kept_rank = rank_key(requests_[r]);
   rq.requests.push_back(r);
