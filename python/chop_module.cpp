@@ -309,13 +309,16 @@ chop::ExecPolicy policy_of(const std::string& s) {
   if (s == "priority") return chop::ExecPolicy::PRIORITY;
   if (s == "arrival") return chop::ExecPolicy::ARRIVAL;
   if (s == "jshop2") return chop::ExecPolicy::JSHOP2;
-  throw py::value_error("policy is 'priority', 'arrival' or 'jshop2', not '" + s + "'");
+  if (s == "quickest-finish") return chop::ExecPolicy::QUICKEST_FINISH;
+  if (s == "one-robot") return chop::ExecPolicy::ONE_ROBOT;
+  throw py::value_error("policy is 'priority', 'arrival', 'jshop2', 'quickest-finish' or 'one-robot', not '" + s + "'");
 }
 
 chop::ExecutiveOptions executive_options(const std::string& policy, const std::string& order, int preempt_rank, bool submit_problem_tasks,
                                          bool keep_log, bool replan_every_action, uint64_t node_limit, std::optional<double> time_limit,
-                                         uint64_t max_depth, std::size_t keep_finished = 0) {
+                                         uint64_t max_depth, std::size_t keep_finished = 0, const std::string& robot_predicate = "robot") {
   chop::ExecutiveOptions o;
+  o.robot_predicate = robot_predicate;
   o.policy = policy_of(policy);
   if (order == "optimal") o.order = chop::RequestOrder::OPTIMAL;
   else if (order != "table") throw py::value_error("order is 'table' or 'optimal', not '" + order + "'");
@@ -390,7 +393,8 @@ class Error(Exception):
 
 class StateError(Exception):
     """A call that does not fit the executive's state (kind: 'not_started',
-    'unknown_request', 'unknown_action' or 'not_running')."""
+    'unknown_request', 'unknown_action', 'not_running', 'retired', 'unknown_robot' or
+    'robot_needed')."""
     kind = ""
 )doc",
            ns);
@@ -630,6 +634,7 @@ Releases the GIL while it plans.)doc");
       .def_readonly("duration", &chop::Action::duration)
       .def_readonly("request", &chop::Action::request)
       .def_readonly("start", &chop::Action::start)
+      .def_readonly("robot", &chop::Action::robot, "The robot that runs it; '' with one implicit robot.")
       .def("__str__", [](const chop::Action& a) { return a.text; })
       .def("__repr__", [](const chop::Action& a) { return "<chop.ExecAction " + std::to_string(a.id) + " " + a.text + ">"; });
 
@@ -649,6 +654,9 @@ Releases the GIL while it plans.)doc");
       .def_readonly("failures", &chop::RequestInfo::failures)
       .def_readonly("preemptions", &chop::RequestInfo::preemptions)
       .def_readonly("deadline", &chop::RequestInfo::deadline, "When it should be done by; -1: no deadline.")
+      .def_readonly("robot", &chop::RequestInfo::robot, "With several robots: the one it is given to now ('' when none).")
+      .def_readonly("robots", &chop::RequestInfo::robots, "With several robots: those that ran its actions.")
+      .def_readonly("pinned", &chop::RequestInfo::pinned, "With several robots: the only one that may serve it, if submitted so.")
       .def("__repr__", [](const chop::RequestInfo& r) { return "<chop.Request " + std::to_string(r.id) + " " + r.task + " " + chop::to_string(r.state) + ">"; });
 
   py::class_<chop::Event>(m, "Event", "A line of the executive's log: seq, time, kind, request (-1: none), text.")
@@ -657,6 +665,7 @@ Releases the GIL while it plans.)doc");
       .def_readonly("kind", &chop::Event::kind)
       .def_readonly("request", &chop::Event::request)
       .def_readonly("text", &chop::Event::text)
+      .def_readonly("robot", &chop::Event::robot, "With several robots: the robot concerned ('' when none).")
       .def("__repr__", [](const chop::Event& e) { return "<chop.Event " + std::to_string(e.seq) + " " + e.kind + ": " + e.text + ">"; });
 
   py::class_<chop::ScheduleRow>(m, "ScheduleRow", "A request in the executive's schedule with its times; projected: forecast from the plan.")
@@ -677,7 +686,9 @@ Releases the GIL while it plans.)doc");
       .def_readonly("deadline", &chop::ScheduleRow::deadline, "When it should be done by; -1: no deadline.")
       .def_readonly("met", &chop::ScheduleRow::met, "Done by its deadline.")
       .def_readonly("missed", &chop::ScheduleRow::missed, "Done after its deadline, or still open past it.")
-      .def_readonly("lateness", &chop::ScheduleRow::lateness, "finish - deadline (negative: early).");
+      .def_readonly("lateness", &chop::ScheduleRow::lateness, "finish - deadline (negative: early).")
+      .def_readonly("robots", &chop::ScheduleRow::robots, "With several robots: those that worked on it.")
+      .def_readonly("robot", &chop::ScheduleRow::robot, "With several robots: the one it is given to, while unfinished.");
 
   py::class_<chop::Schedule>(m, "Schedule", "The executive's schedule: rows (in arrival order) and totals.")
       .def_property_readonly("policy", [](const chop::Schedule& s) { return chop::to_string(s.policy); })
@@ -704,7 +715,8 @@ Releases the GIL while it plans.)doc");
       .def_readonly("request", &chop::PlannedStep::request)
       .def_readonly("cost", &chop::PlannedStep::cost)
       .def_readonly("duration", &chop::PlannedStep::duration)
-      .def_readonly("running", &chop::PlannedStep::running);
+      .def_readonly("running", &chop::PlannedStep::running)
+      .def_readonly("robot", &chop::PlannedStep::robot, "With several robots: the robot that will run it.");
 
   py::class_<chop::TaskKind>(m, "TaskKind", "A task the robot can be asked to do: name, arity, category, rank, table_time.")
       .def_readonly("name", &chop::TaskKind::name)
@@ -767,30 +779,36 @@ the state (an unknown id, done() for an action not running) raises chop.StateErr
       .def(
           "start",
           [](PyExecutive& e, const std::string& policy, const std::string& order, int preempt_rank, bool submit_problem_tasks, bool keep_log,
-             bool replan_every_action, uint64_t node_limit, OptTime time_limit, uint64_t max_depth, std::size_t keep_finished) {
+             bool replan_every_action, uint64_t node_limit, OptTime time_limit, uint64_t max_depth, std::size_t keep_finished,
+             const std::string& robot_predicate) {
             auto o = executive_options(policy, order, preempt_rank, submit_problem_tasks, keep_log, replan_every_action, node_limit, time_limit, max_depth,
-                                       keep_finished);
+                                       keep_finished, robot_predicate);
             e.call_checked([&] { e.ex.start(o); });
           },
           py::kw_only(), py::arg("policy") = "priority", py::arg("order") = "table", py::arg("preempt_rank") = 1, py::arg("submit_problem_tasks") = true,
           py::arg("keep_log") = true, py::arg("replan_every_action") = false, py::arg("node_limit") = 200'000, py::arg("time_limit") = py::none(),
-          py::arg("max_depth") = 1'000'000, py::arg("keep_finished") = 0,
-          "Checks what was loaded and starts the clock. policy: 'priority', 'arrival' or 'jshop2'; order: 'table' or 'optimal'; "
+          py::arg("max_depth") = 1'000'000, py::arg("keep_finished") = 0, py::arg("robot_predicate") = "robot",
+          "Checks what was loaded and starts the clock. The robots are the objects of the initial state's (robot NAME) atoms "
+          "(robot_predicate names another); without them there is one implicit robot. policy: 'priority', 'arrival' or 'jshop2' "
+          "(one robot), 'priority', 'quickest-finish' or 'one-robot' (several); order: 'table' or 'optimal'; "
           "categories of rank <= preempt_rank preempt (0: none); node_limit, time_limit, max_depth: limits of each planner call; "
           "keep_finished: finished requests held beyond this many are retired (0: all are held).")
       .def_property_readonly("started", [](PyExecutive& e) { return e.ex.started(); })
       .def_property_readonly("warnings", [](PyExecutive& e) { return e.ex.warnings(); })
-      .def("submit", [](PyExecutive& e, const std::string& task, OptTime time, const std::string& source, OptTime deadline) {
-             return e.call_checked([&] { return e.ex.submit(task, time, source, deadline); });
+      .def("submit", [](PyExecutive& e, const std::string& task, OptTime time, const std::string& source, OptTime deadline, const std::string& robot) {
+             return e.call_checked([&] { return e.ex.submit(task, time, source, deadline, robot); });
            },
            py::arg("task"), py::kw_only(), py::arg("time") = py::none(), py::arg("source") = "request", py::arg("deadline") = py::none(),
+           py::arg("robot") = "",
            "A request arrives, e.g. '(emergency_fall grandma)'; returns its id. deadline: when it should be done by, on the "
-           "executive's clock. Raises chop.Error for a task that is not ground or unknown, or a negative deadline.")
+           "executive's clock; robot (several robots): only that robot may serve it. Raises chop.Error for a task that is not "
+           "ground or unknown, or a negative deadline.")
       .def("cancel", [](PyExecutive& e, uint32_t request, OptTime time) { return e.call_checked([&] { return e.ex.cancel(request, time); }); },
            py::arg("request"), py::kw_only(), py::arg("time") = py::none(), "Cancels a request; False when it had already finished.")
-      .def("next_action", [](PyExecutive& e, OptTime time) { return e.call_checked([&] { return e.ex.next_action(time); }); },
-           py::kw_only(), py::arg("time") = py::none(),
-           "The action to run now (an ExecAction), or None when there is nothing to do; the running one again while it runs. May plan.")
+      .def("next_action", [](PyExecutive& e, const std::string& robot, OptTime time) { return e.call_checked([&] { return e.ex.next_action(robot, time); }); },
+           py::arg("robot") = "", py::kw_only(), py::arg("time") = py::none(),
+           "The action to run now (an ExecAction), or None when there is nothing to do; the running one again while it runs. May plan. "
+           "With several robots, name the robot (chop.StateError 'robot_needed' otherwise, 'unknown_robot' for a name that is none of them).")
       .def("done", [](PyExecutive& e, uint64_t action, OptTime time) { e.call_checked([&] { e.ex.done(action, time); }); }, py::arg("action"), py::kw_only(),
            py::arg("time") = py::none(), "The running action finished as planned: its effects now hold.")
       .def(
@@ -802,14 +820,19 @@ the state (an unknown id, done() for an action not running) raises chop.StateErr
           "The running action failed: its effects do not hold; the atoms in add/delete ('(blocked kitchen)') change the world.")
       .def(
           "update_world",
-          [](PyExecutive& e, const Strings& add, const Strings& remove, OptTime time, const std::string& source) {
-            e.call_checked([&] { e.ex.update_world(world_change(add, remove), time, source); });
+          [](PyExecutive& e, const Strings& add, const Strings& remove, OptTime time, const std::string& source, const std::string& robot) {
+            e.call_checked([&] { e.ex.update_world(world_change(add, remove), time, source, robot); });
           },
           py::kw_only(), py::arg("add") = Strings{}, py::arg("delete") = Strings{}, py::arg("time") = py::none(), py::arg("source") = "world",
-          "The sensors saw the world change; the next action boundary replans.")
+          py::arg("robot") = "", "The sensors saw the world change (robot: whose sensors, for the log); the next action boundary replans.")
       .def("note", [](PyExecutive& e, const std::string& text, OptTime time) { e.call_checked([&] { e.ex.note(text, time); }); }, py::arg("text"), py::kw_only(),
            py::arg("time") = py::none(), "A line of your own in the log.")
-      .def_property_readonly("running", [](PyExecutive& e) { return e.call([&] { return e.ex.running(); }); }, "The action running now, or None.")
+      .def_property_readonly("running", [](PyExecutive& e) { return e.call([&] { return e.ex.running(); }); },
+                             "The action running now, or None; with several robots, the one given out first of those running.")
+      .def("running_action", [](PyExecutive& e, const std::string& robot) { return e.call([&] { return e.ex.running(robot); }); }, py::arg("robot"),
+           "That robot's running action, or None.")
+      .def("running_actions", [](PyExecutive& e) { return e.call([&] { return e.ex.running_actions(); }); }, "Every robot's running action.")
+      .def_property_readonly("robots", [](PyExecutive& e) { return e.ex.robots(); }, "The robots' names; [] with one implicit robot.")
       .def("requests", [](PyExecutive& e) { return e.call([&] { return e.ex.requests(); }); })
       .def("request", [](PyExecutive& e, uint32_t id) { return e.call([&] { return e.ex.request(id); }); }, py::arg("id"))
       .def("schedule", [](PyExecutive& e) { return e.call([&] { return e.ex.schedule(); }); }, "Every request with its times; unfinished ones forecast.")
@@ -883,9 +906,10 @@ under each policy asked for.
             for (const auto& p : policies) ps.push_back(policy_of(p));
             return without_gil(s.pending, [&] { return s.sim.run(o, ps); });
           },
-          py::arg("policies") = Strings{"priority", "arrival", "jshop2"}, py::kw_only(), py::arg("order") = "table", py::arg("preempt_rank") = 1,
+          py::arg("policies") = Strings{}, py::kw_only(), py::arg("order") = "table", py::arg("preempt_rank") = 1,
           py::arg("replan_every_action") = false, py::arg("node_limit") = 200'000, py::arg("time_limit") = py::none(), py::arg("max_depth") = 1'000'000,
-          "Runs every policy; the first is the one report() shows in detail.")
+          "Runs every policy (none given: priority, arrival, jshop2 with one robot; priority, one-robot, quickest-finish with several); "
+          "the first is the one report() shows in detail.")
       .def("report", [](PySimulation& s, const std::string& format) { return without_gil(s.pending, [&] { return s.sim.report(format); }); },
            py::arg("format") = "text", "The last run as `chop run` prints it: 'text', 'json' or 'html'.");
 }

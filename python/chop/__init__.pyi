@@ -128,6 +128,7 @@ class ExecAction:
     duration: float
     request: int
     start: float
+    robot: str  # "" with one implicit robot
 
 class Request:
     id: int
@@ -144,6 +145,9 @@ class Request:
     failures: int
     preemptions: int
     deadline: float  # -1: none
+    robot: str         # several robots: the one it is given to now ("" when none)
+    robots: list[str]  # several robots: those that ran its actions
+    pinned: str        # several robots: the only one that may serve it ("" when any)
 
 class Event:
     seq: int
@@ -151,6 +155,7 @@ class Event:
     kind: str
     request: int
     text: str
+    robot: str  # several robots: the robot concerned ("" when none)
 
 class ScheduleRow:
     request: int
@@ -171,6 +176,8 @@ class ScheduleRow:
     met: bool
     missed: bool
     lateness: float
+    robots: list[str]  # several robots: those that worked on it
+    robot: str         # several robots: the one it is given to, while unfinished
 
 class Schedule:
     policy: str
@@ -198,6 +205,7 @@ class PlannedStep:
     cost: float
     duration: float
     running: bool
+    robot: str  # several robots: the robot that will run it
 
 class TaskKind:
     name: str
@@ -210,6 +218,7 @@ class Executive:
     started: bool
     warnings: list[Diagnostic]
     running: Optional[ExecAction]
+    robots: list[str]  # [] with one implicit robot
     idle: bool
     now: float
     def __init__(self) -> None: ...
@@ -225,13 +234,17 @@ class Executive:
     def comparator(self, name: str, fn: Callable[[Value, Value], float]) -> None: ...
     def start(self, *, policy: str = "priority", order: str = "table", preempt_rank: int = 1, submit_problem_tasks: bool = True,
               keep_log: bool = True, replan_every_action: bool = False, node_limit: int = 200000, time_limit: Optional[float] = None,
-              max_depth: int = 1000000, keep_finished: int = 0) -> None: ...
-    def submit(self, task: str, *, time: Optional[float] = None, source: str = "request", deadline: Optional[float] = None) -> int: ...
+              max_depth: int = 1000000, keep_finished: int = 0, robot_predicate: str = "robot") -> None: ...
+    def submit(self, task: str, *, time: Optional[float] = None, source: str = "request", deadline: Optional[float] = None,
+               robot: str = "") -> int: ...
     def cancel(self, request: int, *, time: Optional[float] = None) -> bool: ...
-    def next_action(self, *, time: Optional[float] = None) -> Optional[ExecAction]: ...
+    def next_action(self, robot: str = "", *, time: Optional[float] = None) -> Optional[ExecAction]: ...
+    def running_action(self, robot: str) -> Optional[ExecAction]: ...
+    def running_actions(self) -> list[ExecAction]: ...
     def done(self, action: int, *, time: Optional[float] = None) -> None: ...
     def failed(self, action: int, *, add: Sequence[str] = ..., delete: Sequence[str] = ..., time: Optional[float] = None, why: str = "") -> None: ...
-    def update_world(self, *, add: Sequence[str] = ..., delete: Sequence[str] = ..., time: Optional[float] = None, source: str = "world") -> None: ...
+    def update_world(self, *, add: Sequence[str] = ..., delete: Sequence[str] = ..., time: Optional[float] = None, source: str = "world",
+                     robot: str = "") -> None: ...
     def note(self, text: str, *, time: Optional[float] = None) -> None: ...
     def requests(self) -> list[Request]: ...
     def request(self, id: int) -> Request: ...
@@ -260,7 +273,7 @@ class Simulation:
     def load_events(self, path: PathLike) -> None: ...
     def function(self, name: str, fn: Callable[..., object]) -> None: ...
     def comparator(self, name: str, fn: Callable[[Value, Value], float]) -> None: ...
-    def run(self, policies: Sequence[str] = ("priority", "arrival", "jshop2"), *, order: str = "table", preempt_rank: int = 1,
+    def run(self, policies: Sequence[str] = (), *, order: str = "table", preempt_rank: int = 1,
             replan_every_action: bool = False, node_limit: int = 200000, time_limit: Optional[float] = None,
             max_depth: int = 1000000) -> list[SimulationResult]: ...
     def report(self, format: str = "text") -> str: ...
