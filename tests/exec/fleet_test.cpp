@@ -11,7 +11,6 @@
 #include <deque>
 #include <fstream>
 #include <memory>
-#include <regex>
 #include <sstream>
 
 #include "chop/executive.h"
@@ -525,13 +524,21 @@ TEST(FleetSingleRobot, ChopRunPrintsWhatItPrintedBeforeRobots) {
   std::string dir = std::string(CHOP_SOURCE_DIR) + "/examples/home-dynamic/";
   std::string args = "run " + dir + "domain.jshop " + dir + "problem.jshop --priorities " + dir + "home.priorities --events " + dir +
                      "morning.events --durations " + dir + "home.durations";
-  std::regex seconds("\"seconds\": [0-9.e-]+");
+  // The clairvoyant's "seconds" (how long its search took) is the one figure that varies.
+  auto without_seconds = [](std::string text) {
+    const std::string key = "\"seconds\": ";
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+      std::size_t end = text.find_first_not_of("0123456789.e-", at + key.size());
+      text.replace(at + key.size(), end - at - key.size(), "0");
+    }
+    return text;
+  };
   for (const char* format : {"text", "json", "html"}) {
     int status = 0;
     std::string out = run_tool(args + " --format " + format, status);
     EXPECT_EQ(status, 0);
     std::string golden = read_file(std::string(CHOP_SOURCE_DIR) + "/tests/exec/golden/home-dynamic." + format);
-    EXPECT_EQ(std::regex_replace(out, seconds, "\"seconds\": 0"), std::regex_replace(golden, seconds, "\"seconds\": 0")) << format;
+    EXPECT_EQ(without_seconds(out), without_seconds(golden)) << format;
   }
   int status = 0;
   std::string out = run_tool(args + " --order optimal", status);
