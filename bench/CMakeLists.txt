@@ -48,7 +48,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 add_executable(serve_bench serve_bench.cpp)
-target_link_libraries(serve_bench PRIVATE PkgConfig::CPP_HTTPLIB Threads::Threads chop_warnings)
+find_package(OpenSSL 3 REQUIRED COMPONENTS SSL Crypto)  # the HTTPS client (CHOP_BENCH_TLS=1)
+target_link_libraries(serve_bench PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::SSL OpenSSL::Crypto Threads::Threads chop_warnings)
 
 # Several robots: 1,000 random care-home mornings with 1, 2 and 3 robots, chop's fleet
 # policy against quickest-finish and the lower bound, every run replayed against the
