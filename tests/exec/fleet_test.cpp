@@ -525,13 +525,17 @@ TEST(FleetSingleRobot, ChopRunPrintsWhatItPrintedBeforeRobots) {
   std::string args = "run " + dir + "domain.jshop " + dir + "problem.jshop --priorities " + dir + "home.priorities --events " + dir +
                      "morning.events --durations " + dir + "home.durations";
   // The clairvoyant's "seconds" (how long its search took) is the one figure that varies.
-  auto without_seconds = [](std::string text) {
+  auto without_seconds = [](const std::string& text) {
     const std::string key = "\"seconds\": ";
-    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
-      std::size_t end = text.find_first_not_of("0123456789.e-", at + key.size());
-      text.replace(at + key.size(), end - at - key.size(), "0");
+    std::string out;
+    std::size_t from = 0;
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, from)) {
+      out.append(text, from, at + key.size() - from);
+      out += '0';
+      from = std::min(text.find_first_not_of("0123456789.e-", at + key.size()), text.size());
     }
-    return text;
+    out.append(text, from, std::string::npos);
+    return out;
   };
   for (const char* format : {"text", "json", "html"}) {
     int status = 0;
