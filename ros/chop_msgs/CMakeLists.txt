@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(chop_msgs CXX)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs actionlib_msgs)
-add_message_files(DIRECTORY msg FILES WorldChange.msg Event.msg ScheduleRow.msg)
+add_message_files(DIRECTORY msg FILES WorldChange.msg Event.msg ScheduleRow.msg RobotState.msg)
 add_service_files(DIRECTORY srv FILES GetSchedule.srv)
 add_action_files(DIRECTORY action FILES Request.action Execute.action)
 generate_messages(DEPENDENCIES std_msgs actionlib_msgs)

@@ -56,7 +56,7 @@ exec env \"${chop_ros_env_lines}\" \"$@\"
 " FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 if(CHOP_BUILD_TESTS)
-  foreach(t IN ITEMS order failure missing_server cancel malformed)
+  foreach(t IN ITEMS order failure missing_server cancel malformed fleet fleet_missing_server)
     add_test(NAME ros.${t}
       COMMAND ${CMAKE_COMMAND} -E env ${chop_ros_env} ${CMAKE_CURRENT_SOURCE_DIR}/test/run_rostest.sh
               ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.test)

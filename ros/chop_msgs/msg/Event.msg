@@ -7,3 +7,5 @@ string kind
 # The request concerned, or -1.
 int32 request
 string text
+# With several robots: the robot concerned, if any.
+string robot

@@ -14,3 +14,7 @@ string reason
 uint32 actions
 uint32 failures
 uint32 preemptions
+# With several robots: the robot it is given to while unfinished, and those that
+# worked on it.
+string robot
+string[] robots

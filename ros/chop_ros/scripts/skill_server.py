@@ -8,6 +8,8 @@ sleeps) and succeeds, except:
   ~fail_add     atoms the failure adds to the world, e.g. ["(blocked kitchen)"]
   ~fail_message why, for the executive's log (default "the skill failed")
   ~hang         operators whose goals are never answered (to show the node's timeout)
+  ~robot        with several robots: the robot these skills belong to; a goal for another
+                robot (the goal's `robot`) is aborted, never run
 Servers: one named ~server (default "skill") for every operator, or, with ~prefix set,
 one per operator in ~operators: prefix + name without '!' and with '-' as '_'.
 """
@@ -31,6 +33,7 @@ class Skills:
         self.fail_add = list(rospy.get_param("~fail_add", []))
         self.fail_message = rospy.get_param("~fail_message", "the skill failed")
         self.hang = set(rospy.get_param("~hang", []))
+        self.robot = rospy.get_param("~robot", "")
         self.lock = threading.Lock()
         prefix = rospy.get_param("~prefix", "")
         if prefix:
@@ -52,6 +55,10 @@ class Skills:
 
     def execute(self, name, goal):
         server = self.server(name)
+        if self.robot and goal.robot != self.robot:
+            rospy.logerr("%s: %s is for robot '%s', these are %s's skills", name, goal.text, goal.robot, self.robot)
+            server.set_aborted(ExecuteResult(success=False, message="sent to %s's skill server" % self.robot))
+            return
         if goal.name in self.hang:
             rospy.loginfo("%s: not answering %s", name, goal.text)
             while not rospy.is_shutdown() and not server.is_preempt_requested():

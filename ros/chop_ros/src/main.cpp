@@ -2,6 +2,7 @@
 // 20 bad input (domain, problem, tables), 30 bad parameters, 40 internal error.
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 
 #include "node.h"
 
@@ -25,6 +26,10 @@ int main(int argc, char** argv) {
   } catch (const chop::Error& e) {
     std::cerr << e.what();
     return 20;
+  } catch (const std::invalid_argument& e) {
+    // A parameter that does not fit the problem (~robot_servers naming no robot of it).
+    std::cerr << "chop_ros: " << e.what() << "\n";
+    return 30;
   } catch (const std::exception& e) {
     // A call the executive refused (chop::StateError) is a bug of the node.
     std::cerr << "chop_ros: internal error: " << e.what() << "\n";

@@ -45,7 +45,29 @@ chop_msgs::RequestResult result_of(const chop::RequestInfo& info, const std::str
   r.finish = info.finish;
   r.actions = info.actions;
   r.failures = info.failures;
+  r.robots = info.robots;
   return r;
+}
+
+// ~robot_servers: a dictionary of strings, {r1: /r1/execute, ...}.
+std::map<std::string, std::string> read_robot_servers(ros::NodeHandle& pnh) {
+  std::map<std::string, std::string> out;
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("robot_servers", v)) return out;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw std::invalid_argument("~robot_servers: expected a dictionary {robot: action server}, found another type");
+  for (auto& [robot, server] : v) {
+    if (server.getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::invalid_argument("~robot_servers: expected an action server name for robot '" + robot + "', found another type");
+    out[robot] = static_cast<std::string>(server);
+  }
+  return out;
+}
+
+std::string robot_list(const std::vector<std::string>& robots) {
+  std::string out;
+  for (const std::string& r : robots) out += (out.empty() ? "" : ", ") + r;
+  return out;
 }
 
 }  // namespace
@@ -58,6 +80,7 @@ NodeConfig read_config(ros::NodeHandle& pnh) {
   pnh.getParam("durations", c.durations);
   pnh.getParam("skill_server", c.skill_server);
   pnh.getParam("skill_server_prefix", c.skill_server_prefix);
+  c.robot_servers = read_robot_servers(pnh);
   pnh.getParam("execute_timeout", c.execute_timeout);
   pnh.getParam("server_wait", c.server_wait);
   pnh.getParam("max_action_failures", c.max_action_failures);
@@ -88,6 +111,7 @@ Node::Node(ros::NodeHandle& nh, const NodeConfig& config) : nh_(nh), config_(con
   ros::Time::waitForValid();
   start_ = ros::Time::now();
   ex_.start(config_.options);
+  set_up_robots();  // the executive knows the robots once started
 
   world_ = nh_.subscribe("world", 100, &Node::on_world, this);
   schedule_ = nh_.advertiseService("schedule", &Node::on_schedule, this);
@@ -100,20 +124,49 @@ Node::Node(ros::NodeHandle& nh, const NodeConfig& config) : nh_(nh), config_(con
   pump();
 }
 
+void Node::set_up_robots() {
+  robots_ = ex_.robots();
+  if (robots_.empty()) {
+    if (!config_.robot_servers.empty())
+      throw std::invalid_argument("~robot_servers is set, but the problem names no robots (no (robot NAME) atoms)");
+    robots_ = {""};
+    return;
+  }
+  for (const auto& [robot, server] : config_.robot_servers)
+    if (std::find(robots_.begin(), robots_.end(), robot) == robots_.end())
+      throw std::invalid_argument("~robot_servers: expected one of the problem's robots (" + robot_list(robots_) + "), found '" + robot + "'");
+  if (!config_.skill_server_prefix.empty())
+    ROS_WARN("~skill_server_prefix is ignored: the problem names robots, whose servers ~robot_servers gives");
+  for (const std::string& robot : robots_) {
+    std::string& server = config_.robot_servers[robot];
+    if (server.empty()) server = "/" + robot + "/execute";
+    ROS_INFO_STREAM("robot " << robot << ": actions go to " << server);
+    client(server);  // connects now, so that the schedule can say which servers are there
+  }
+}
+
 double Node::now() const { return (ros::Time::now() - start_).toSec() / config_.time_unit; }
 
 void Node::on_goal(GoalHandle goal) {
   const std::string task = goal.getGoal()->task;
+  const std::string pin = goal.getGoal()->robot;
   uint32_t id = 0;
-  try {
-    id = ex_.submit(task, now(), "request");
-  } catch (const chop::Error& e) {
+  auto reject = [&](const std::string& why) {
     chop_msgs::RequestResult r;
     r.outcome = "rejected";
-    r.reason = e.what();
+    r.reason = why;
     r.request = -1;
-    ROS_WARN_STREAM("rejected request " << task << ":\n" << e.what());
-    goal.setRejected(r, e.what());
+    ROS_WARN_STREAM("rejected request " << task << ":\n" << why);
+    goal.setRejected(r, why);
+  };
+  try {
+    id = ex_.submit(task, now(), "request", std::nullopt, pin);
+  } catch (const chop::Error& e) {
+    reject(e.what());
+    return;
+  } catch (const chop::StateError& e) {
+    // A pin naming no robot of the problem (or any robot, when it names none).
+    reject(e.what());
     return;
   }
   goal.setAccepted("request " + std::to_string(id));
@@ -161,6 +214,8 @@ bool Node::on_schedule(chop_msgs::GetSchedule::Request&, chop_msgs::GetSchedule:
     m.actions = row.actions;
     m.failures = row.failures;
     m.preemptions = row.preemptions;
+    m.robot = row.robot;
+    m.robots = row.robots;
     res.rows.push_back(m);
   }
   res.done = static_cast<uint32_t>(s.done);
@@ -174,7 +229,25 @@ bool Node::on_schedule(chop_msgs::GetSchedule::Request&, chop_msgs::GetSchedule:
     res.running = running->text;
     res.running_action = running->id;
   }
-  for (const chop::PlannedStep& step : ex_.plan()) res.plan.push_back(step.action);
+  for (const chop::PlannedStep& step : ex_.plan()) {
+    res.plan.push_back(step.action);
+    res.plan_robots.push_back(step.robot);
+  }
+  for (const std::string& robot : robots_) {
+    if (robot.empty()) break;
+    chop_msgs::RobotState r;
+    r.robot = robot;
+    r.server = config_.robot_servers.at(robot);
+    auto c = clients_.find(r.server);
+    r.connected = c != clients_.end() && c->second->isServerConnected();
+    r.running_request = -1;
+    if (std::optional<chop::Action> running = ex_.running(robot)) {
+      r.running = running->text;
+      r.running_action = running->id;
+      r.running_request = static_cast<int32_t>(running->request);
+    }
+    res.robots.push_back(r);
+  }
   return true;
 }
 
@@ -185,6 +258,7 @@ void Node::on_event(const chop::Event& event) {
   m.kind = event.kind;
   m.request = event.request;
   m.text = event.text;
+  m.robot = event.robot;
   events_.publish(m);
   if (event.request >= 0 && (event.kind == "done" || event.kind == "impossible" || event.kind == "cancel"))
     finish_goal(static_cast<uint32_t>(event.request), event.kind);
@@ -209,20 +283,28 @@ void Node::finish_goal(uint32_t request, const std::string& kind) {
 }
 
 void Node::pump() {
-  if (flight_ || pumping_) return;
+  if (pumping_) return;
   pumping_ = true;
-  std::optional<chop::Action> action = ex_.next_action(now());
+  // Robot by robot in the problem's order; a robot's action may change what the next
+  // robot is given (its deletions apply when it starts), which the executive accounts for.
+  for (const std::string& robot : robots_) {
+    if (flights_.count(robot)) continue;
+    std::optional<chop::Action> action = robot.empty() ? ex_.next_action(now()) : ex_.next_action(robot, now());
+    if (action) start_flight(*action);
+  }
   pumping_ = false;
-  if (!action) return;
+}
+
+void Node::start_flight(const chop::Action& action) {
   InFlight f;
-  f.action = *action;
-  f.server = server_for(action->name);
+  f.action = action;
+  f.server = server_for(action.robot, action.name);
   f.client = &client(f.server);
-  flight_ = f;
-  if (flight_->client->isServerConnected()) {
-    send(*flight_);
+  InFlight& flight = flights_[action.robot] = f;
+  if (flight.client->isServerConnected()) {
+    send(flight);
   } else {
-    flight_->deadline = ros::SteadyTime::now() + ros::WallDuration(config_.server_wait);
+    flight.deadline = ros::SteadyTime::now() + ros::WallDuration(config_.server_wait);
   }
 }
 
@@ -235,25 +317,32 @@ void Node::send(InFlight& f) {
   goal.duration = f.action.duration;
   goal.request = f.action.request;
   goal.task = ex_.request(f.action.request).task;
+  goal.robot = f.action.robot;
   const uint64_t id = f.action.id;
-  f.goal = f.client->sendGoal(goal, [this, id](SkillGoal g) { on_transition(id, g); });
+  const std::string robot = f.action.robot;
+  f.goal = f.client->sendGoal(goal, [this, robot, id](SkillGoal g) { on_transition(robot, id, g); });
   f.sent = true;
   f.deadline = ros::SteadyTime::now() + ros::WallDuration(config_.execute_timeout + f.action.duration * config_.time_unit);
 }
 
 void Node::on_tick(const ros::SteadyTimerEvent&) {
-  if (!flight_) return;
   const ros::SteadyTime t = ros::SteadyTime::now();
-  if (!flight_->sent) {
-    if (flight_->client->isServerConnected()) {
-      send(*flight_);
-      publish_feedback();
-    } else if (t >= flight_->deadline) {
-      report_failure({}, "no skill server '" + flight_->server + "' (waited " + std::to_string(config_.server_wait) + " s)");
+  // A failure report pumps, which may give other robots actions: walk the robots, not the map.
+  for (const std::string& robot : robots_) {
+    auto it = flights_.find(robot);
+    if (it == flights_.end()) continue;
+    InFlight& f = it->second;
+    if (!f.sent) {
+      if (f.client->isServerConnected()) {
+        send(f);
+        publish_feedback();
+      } else if (t >= f.deadline) {
+        report_failure(robot, {}, "no skill server '" + f.server + "' (waited " + std::to_string(config_.server_wait) + " s)");
+      }
+    } else if (t >= f.deadline) {
+      f.goal.cancel();
+      report_failure(robot, {}, "skill server '" + f.server + "' did not answer in time");
     }
-  } else if (t >= flight_->deadline) {
-    flight_->goal.cancel();
-    report_failure({}, "skill server '" + flight_->server + "' did not answer in time");
   }
 }
 
@@ -273,19 +362,20 @@ private:
 
 void Node::defer(std::function<void()> f) { nh_.getCallbackQueue()->addCallback(boost::make_shared<Deferred>(std::move(f))); }
 
-void Node::on_transition(uint64_t action, SkillGoal goal) {
+void Node::on_transition(const std::string& robot, uint64_t action, SkillGoal goal) {
   if (goal.getCommState() != actionlib::CommState::DONE) return;
   actionlib::TerminalState state = goal.getTerminalState();
   chop_msgs::ExecuteResultConstPtr result = goal.getResult();
-  defer([this, action, state, result] { on_result(action, state, result); });
+  defer([this, robot, action, state, result] { on_result(robot, action, state, result); });
 }
 
-void Node::on_result(uint64_t action, const actionlib::TerminalState& state,
+void Node::on_result(const std::string& robot, uint64_t action, const actionlib::TerminalState& state,
                      const chop_msgs::ExecuteResultConstPtr& result) {
   // A late result of an action already given up (timed out) is ignored.
-  if (!flight_ || !flight_->sent || flight_->action.id != action) return;
+  auto it = flights_.find(robot);
+  if (it == flights_.end() || !it->second.sent || it->second.action.id != action) return;
   if (state == actionlib::TerminalState::SUCCEEDED && result && result->success) {
-    flight_.reset();
+    flights_.erase(it);
     ex_.done(action, now());
     pump();
     publish_feedback();
@@ -297,14 +387,15 @@ void Node::on_result(uint64_t action, const actionlib::TerminalState& state,
     changes = {result->add, result->del};
     if (!result->message.empty()) why = result->message;
   }
-  report_failure(changes, why);
+  report_failure(robot, changes, why);
 }
 
-void Node::report_failure(const chop::WorldChange& changes, const std::string& why) {
-  const uint64_t action = flight_->action.id;
-  const uint32_t request = flight_->action.request;
-  ROS_WARN_STREAM("action " << flight_->action.text << " failed: " << why);
-  flight_.reset();
+void Node::report_failure(const std::string& robot, const chop::WorldChange& changes, const std::string& why) {
+  auto it = flights_.find(robot);
+  const uint64_t action = it->second.action.id;
+  const uint32_t request = it->second.action.request;
+  ROS_WARN_STREAM("action " << it->second.action.text << (robot.empty() ? "" : " of " + robot) << " failed: " << why);
+  flights_.erase(it);
   try {
     ex_.failed(action, changes, now(), why);
   } catch (const chop::Error& e) {
@@ -328,23 +419,35 @@ void Node::give_up_if_failing(uint32_t request) {
 
 void Node::publish_feedback() {
   if (goals_.empty()) return;
-  std::vector<uint32_t> order;  // requests in the order the plan serves them
-  for (const chop::PlannedStep& step : ex_.plan())
-    if (std::find(order.begin(), order.end(), step.request) == order.end()) order.push_back(step.request);
+  // Each robot's requests in the order its part of the plan serves them.
+  std::map<std::string, std::vector<uint32_t>> order;
+  for (const chop::PlannedStep& step : ex_.plan()) {
+    std::vector<uint32_t>& o = order[step.robot];
+    if (std::find(o.begin(), o.end(), step.request) == o.end()) o.push_back(step.request);
+  }
   for (auto& [id, goal] : goals_) {
     chop::RequestInfo info = ex_.request(id);
     chop_msgs::RequestFeedback fb;
     fb.status = chop::to_string(info.state);
     fb.request = static_cast<int32_t>(id);
-    auto pos = std::find(order.begin(), order.end(), id);
-    fb.queue_position = pos == order.end() ? -1 : static_cast<int32_t>(pos - order.begin());
+    fb.robot = info.robot;
+    const std::vector<uint32_t>& o = order[info.robot];
+    auto pos = std::find(o.begin(), o.end(), id);
+    fb.queue_position = pos == o.end() ? -1 : static_cast<int32_t>(pos - o.begin());
     fb.category = info.category;
-    if (flight_ && flight_->action.request == id) fb.action = flight_->action.text;
+    if (const InFlight* f = flight_of_request(id)) fb.action = f->action.text;
     goal.publishFeedback(fb);
   }
 }
 
-std::string Node::server_for(const std::string& op) const {
+const Node::InFlight* Node::flight_of_request(uint32_t request) const {
+  for (const auto& [robot, f] : flights_)
+    if (f.action.request == request) return &f;
+  return nullptr;
+}
+
+std::string Node::server_for(const std::string& robot, const std::string& op) const {
+  if (!robot.empty()) return config_.robot_servers.at(robot);
   return config_.skill_server_prefix.empty() ? config_.skill_server : config_.skill_server_prefix + ros_name(op);
 }
 

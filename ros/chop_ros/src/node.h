@@ -2,7 +2,9 @@
 //
 // Requests arrive as goals of the `request` action; each action of the plan goes as an
 // `Execute` goal to a skill server, and its result goes back to the executive, which
-// replans between actions. A skill server that is not there, or a goal that outlives
+// replans between actions. With several robots (the problem's `(robot NAME)` atoms),
+// each robot has its own Execute server ("/r1/execute") and its own control loop: the
+// node asks the executive for that robot's next action whenever the robot is free. A skill server that is not there, or a goal that outlives
 // its timeout, is a failed action: the executive replans, the node never waits forever.
 //
 // The node is single-threaded: every callback runs in ros::spin()'s thread, so the
@@ -19,10 +21,12 @@
 #include <chop_msgs/RequestAction.h>
 #include <chop_msgs/WorldChange.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "chop/executive.h"
 
@@ -35,6 +39,8 @@ struct NodeConfig {
   // prefix + the operator's name without '!' and with '-' as '_' ("skill/power_on").
   std::string skill_server = "skill";
   std::string skill_server_prefix;
+  // With several robots: robot -> its Execute server; a robot not listed gets "/ROBOT/execute".
+  std::map<std::string, std::string> robot_servers;
   double execute_timeout = 30;   // seconds (wall clock) beyond the action's expected duration
   double server_wait = 2;        // seconds to wait for a skill server to appear
   int max_action_failures = 5;   // a request whose actions failed this often is given up; 0: never
@@ -56,9 +62,10 @@ private:
   using SkillClient = actionlib::ActionClient<chop_msgs::ExecuteAction>;
   using SkillGoal = SkillClient::GoalHandle;
 
-  // The action given to a skill server and not yet reported to the executive.
+  // The action given to a skill server and not yet reported to the executive: at most
+  // one per robot.
   struct InFlight {
-    chop::Action action;
+    chop::Action action;  // action.robot: the robot running it (empty: the one implicit robot)
     SkillClient* client = nullptr;
     std::string server;
     bool sent = false;  // false: waiting for the server to appear
@@ -73,21 +80,25 @@ private:
   void on_event(const chop::Event& event);
   void finish_goal(uint32_t request, const std::string& kind);
 
-  // Gives the next action to its skill server when the robot is free.
+  // Gives each free robot its next action, sent to that robot's skill server.
   void pump();
+  void start_flight(const chop::Action& action);
   void send(InFlight& flight);
   void on_tick(const ros::SteadyTimerEvent&);
-  void on_transition(uint64_t action, SkillGoal goal);
-  void on_result(uint64_t action, const actionlib::TerminalState& state,
+  void on_transition(const std::string& robot, uint64_t action, SkillGoal goal);
+  void on_result(const std::string& robot, uint64_t action, const actionlib::TerminalState& state,
                  const chop_msgs::ExecuteResultConstPtr& result);
   // Runs `f` from the callback queue after the current callback: a goal handle must
   // not be released, nor the next goal sent, inside the handle's own callback.
   void defer(std::function<void()> f);
-  void report_failure(const chop::WorldChange& changes, const std::string& why);
+  void report_failure(const std::string& robot, const chop::WorldChange& changes, const std::string& why);
   void give_up_if_failing(uint32_t request);
   void publish_feedback();
 
-  std::string server_for(const std::string& op) const;
+  // The robots' names from the problem, or one empty name for its one implicit robot.
+  void set_up_robots();
+  std::string server_for(const std::string& robot, const std::string& op) const;
+  const InFlight* flight_of_request(uint32_t request) const;
   SkillClient& client(const std::string& server);
 
   ros::NodeHandle& nh_;
@@ -102,7 +113,8 @@ private:
   std::map<uint32_t, GoalHandle> goals_;          // request id -> its goal
   std::map<std::string, uint32_t> goal_requests_; // goal id -> request id
   std::map<uint32_t, std::string> given_up_;      // request id -> why the node gave it up
-  std::optional<InFlight> flight_;
+  std::vector<std::string> robots_;               // in the problem's order; {""}: one implicit robot
+  std::map<std::string, InFlight> flights_;       // robot -> its action given out
   ros::SteadyTimer tick_;
   bool pumping_ = false;
 };

@@ -6,7 +6,7 @@ import time
 import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
-from chop_msgs.msg import Event, RequestAction, RequestGoal
+from chop_msgs.msg import Event, ExecuteAction, ExecuteResult, RequestAction, RequestGoal
 
 EXAMPLE = os.path.join(os.environ.get("CHOP_SOURCE_DIR", ""), "examples", "home-dynamic")
 
@@ -51,8 +51,9 @@ class Requests:
             raise RuntimeError("no request action server")
         self.feedback = {}
 
-    def send(self, task):
-        return self.client.send_goal(RequestGoal(task=task), feedback_cb=self.on_feedback)
+    def send(self, task, robot=""):
+        """A request; `robot` pins it to that robot (several robots)."""
+        return self.client.send_goal(RequestGoal(task=task, robot=robot), feedback_cb=self.on_feedback)
 
     @staticmethod
     def goal_id(handle):
@@ -74,3 +75,35 @@ class Requests:
     def finished(handle, timeout):
         done = wait_until(lambda: handle.get_comm_state() == actionlib.CommState.DONE, timeout)
         return handle.get_result() if done else None
+
+
+class RobotSkills:
+    """One robot's Execute server inside the test: every action takes its expected
+    duration times `time_unit` seconds and succeeds; the goals it got are kept, so a
+    test can say which robot's server ran what."""
+
+    def __init__(self, name, time_unit):
+        self.name = name
+        self.time_unit = time_unit
+        self.lock = threading.Lock()
+        self.goals = []
+        self.server = actionlib.SimpleActionServer(name, ExecuteAction, execute_cb=self.execute, auto_start=False)
+        self.server.start()
+
+    def execute(self, goal):
+        with self.lock:
+            self.goals.append(goal)
+        end = time.monotonic() + goal.duration * self.time_unit
+        while time.monotonic() < end:
+            if self.server.is_preempt_requested() or rospy.is_shutdown():
+                self.server.set_preempted(ExecuteResult(success=False, message="preempted"))
+                return
+            time.sleep(0.005)
+        self.server.set_succeeded(ExecuteResult(success=True))
+
+    def received(self):
+        with self.lock:
+            return list(self.goals)
+
+    def texts(self):
+        return [g.text for g in self.received()]
