@@ -135,8 +135,8 @@ chop plans with hierarchical task networks and runs them as a robot's
 executive.
 
 This package holds the ROS 1 packages chop_msgs (messages, actions, a
-service) and chop_ros (the node, the home example's skill server and its
-launch file).")
+service) and chop_ros (the node, the examples' skill server and the launch
+files of the home and of the care-home fleet).")
 endif()
 
 # After each package's files are staged and before they are packed: what Debian's own

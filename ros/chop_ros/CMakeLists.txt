@@ -1,4 +1,4 @@
-# chop_ros: the node (src/), the home example's skill server and launch file, and the
+# chop_ros: the node (src/), the examples' skill server and launch files, and the
 # rostest tests, registered with CTest.
 cmake_minimum_required(VERSION 3.25)
 project(chop_ros CXX)
