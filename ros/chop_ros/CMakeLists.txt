@@ -64,4 +64,8 @@ if(CHOP_BUILD_TESTS)
     # ROS tests off each other on a loaded machine.
     set_tests_properties(ros.${t} PROPERTIES RESOURCE_LOCK chop_ros TIMEOUT 180)
   endforeach()
+  # Parameters that do not fit the problem: roslaunch (its own master) and the node's exit.
+  add_test(NAME ros.bad_parameters
+    COMMAND ${CMAKE_COMMAND} -E env ${chop_ros_env} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_bad_parameters.py)
+  set_tests_properties(ros.bad_parameters PROPERTIES TIMEOUT 180)
 endif()

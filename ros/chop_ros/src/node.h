@@ -4,8 +4,9 @@
 // `Execute` goal to a skill server, and its result goes back to the executive, which
 // replans between actions. With several robots (the problem's `(robot NAME)` atoms),
 // each robot has its own Execute server ("/r1/execute") and its own control loop: the
-// node asks the executive for that robot's next action whenever the robot is free. A skill server that is not there, or a goal that outlives
-// its timeout, is a failed action: the executive replans, the node never waits forever.
+// node asks the executive for that robot's next action whenever the robot is free.
+// A skill server that is not there, or a goal that outlives its timeout, is a failed
+// action: the executive replans, the node never waits forever.
 //
 // The node is single-threaded: every callback runs in ros::spin()'s thread, so the
 // executive (which is not thread-safe) needs no lock.
@@ -95,7 +96,8 @@ private:
   void give_up_if_failing(uint32_t request);
   void publish_feedback();
 
-  // The robots' names from the problem, or one empty name for its one implicit robot.
+  // robots_: the problem's robots, or one empty name for its one implicit robot; each
+  // robot's server from ~robot_servers (checked against the problem), connected at once.
   void set_up_robots();
   std::string server_for(const std::string& robot, const std::string& op) const;
   const InFlight* flight_of_request(uint32_t request) const;
