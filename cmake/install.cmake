@@ -11,6 +11,8 @@ install(DIRECTORY include/chop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chop/detail FILES_MATCHING PATTERN "*.h")
 if(CHOP_BUILD_TOOLS)
   install(TARGETS chop_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The server program that `chop serve` runs (tools/chop/serve_launcher.h); not on PATH.
+  install(TARGETS chop_serve_tool RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/chop)
 endif()
 install(EXPORT chopTargets NAMESPACE chop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chop)
 configure_package_config_file(cmake/chopConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/chopConfig.cmake

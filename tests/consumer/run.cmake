@@ -18,3 +18,22 @@ message(STATUS "consumer printed: ${out}")
 if(rc)
   message(FATAL_ERROR "the consumer failed")
 endif()
+
+# The library brings no HTTP or TLS library to its users.
+execute_process(COMMAND ldd ${WORK}/build/consumer OUTPUT_VARIABLE libs)
+foreach(lib libcpp-httplib libssl libcrypto libbrotli)
+  if(libs MATCHES "${lib}")
+    message(FATAL_ERROR "the consumer of chop::chop loads ${lib}:\n${libs}")
+  endif()
+endforeach()
+
+# The installed chop finds its server program in ${prefix}/libexec/chop.
+if(EXISTS ${WORK}/prefix/bin/chop)
+  if(NOT EXISTS ${WORK}/prefix/libexec/chop/chop-serve)
+    message(FATAL_ERROR "cmake --install put no chop-serve in libexec/chop")
+  endif()
+  execute_process(COMMAND ${WORK}/prefix/bin/chop serve --help RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc OR NOT out MATCHES "serve \\[OPTIONS\\] domain problem.*--journal")
+    message(FATAL_ERROR "the installed 'chop serve --help' failed (${rc}):\n${out}${err}")
+  endif()
+endif()

@@ -20,7 +20,9 @@ struct Command {
   std::function<int()> run;
 };
 
-std::vector<Command> all_commands();
+// The one-line summary of `chop serve` in `chop --help` and `chop serve --help`.
+inline constexpr const char* SERVE_SUMMARY =
+    "Run the executive live behind an HTTP server: requests from people, actions to the robot's skills, a live page";
 
 // Shared by the subcommands.
 void print_diagnostics(const diag::DiagnosticSink& sink);
@@ -43,7 +45,7 @@ Command check_command();
 Command plan_command();
 Command validate_command();
 Command run_command();
-Command serve_command();
+Command serve_command();  // in chop-serve only (tools/chop/serve_launcher.h)
 Command convert_command();
 
 }  // namespace chop::tool

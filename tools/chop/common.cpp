@@ -9,8 +9,6 @@
 
 namespace chop::tool {
 
-std::vector<Command> all_commands() { return {check_command(), plan_command(), validate_command(), run_command(), serve_command(), convert_command()}; }
-
 void print_diagnostics(const diag::DiagnosticSink& sink) {
   for (const auto& d : sink.items()) std::fputs(diag::render(d).c_str(), stderr);
 }

@@ -14,6 +14,7 @@ enum ExitCode : int {
   PLANNING_ERROR = 21,  // the domain failed while planning (bad call, non-atom effect, ...)
   USAGE_ERROR = 30,     // the command line is wrong
   INTERNAL_ERROR = 40,  // a bug in chop
+  INSTALLATION_ERROR = 41,  // a program of chop's is missing (chop serve without chop-serve)
 };
 
 }  // namespace chop::tool

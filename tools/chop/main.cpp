@@ -1,37 +1,13 @@
 // chop: the command-line tool. Each subcommand lives in its own file; this file
-// registers them and maps every outcome to an exit code.
-#include <CLI/CLI.hpp>
-#include <cstdio>
-#include <exception>
+// registers them (cli.cpp maps every outcome to an exit code). `chop serve` is the
+// server program chop-serve, run in this process's place (serve_launcher.h).
+#include <cstring>
 
-#include "commands.h"
-#include "exit_codes.h"
+#include "cli.h"
+#include "serve_launcher.h"
 
 int main(int argc, char** argv) {
   using namespace chop::tool;
-  CLI::App app{"chop: a SHOP2/JSHOP2-compatible HTN planner for service robots"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "chop 0.1.0");
-  std::vector<Command> commands = all_commands();
-  for (auto& c : commands) c.add(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return USAGE_ERROR;
-  }
-  try {
-    for (auto& c : commands)
-      if (c.selected()) return c.run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "chop: internal error: %s\n", e.what());
-    return INTERNAL_ERROR;
-  }
-  return USAGE_ERROR;
+  if (argc > 1 && std::strcmp(argv[1], "serve") == 0) return exec_server(argv);
+  return run_commands({check_command(), plan_command(), validate_command(), run_command(), serve_launcher(argv), convert_command()}, argc, argv);
 }

@@ -1,5 +1,6 @@
 // chop serve: the executive, live, behind an HTTP/1.1 server (src/serve). Built on the
-// public executive API (chop/executive.h) alone.
+// public executive API (chop/executive.h) alone, into the server program chop-serve
+// (serve_main.cpp), which `chop serve` runs (serve_launcher.h).
 #include <memory>
 
 #include "chop/executive.h"
@@ -27,7 +28,7 @@ Command serve_command() {
   auto a = std::make_shared<ServeArgs>();
   Command c;
   c.add = [a](CLI::App& app) {
-    a->app = app.add_subcommand("serve", "Run the executive live behind an HTTP server: requests from people, actions to the robot's skills, a live page");
+    a->app = app.add_subcommand("serve", SERVE_SUMMARY);
     a->app->add_option("domain", a->domain, "Domain file (JSHOP2 or HDDL)")->required();
     a->app->add_option("problem", a->problem, "JSHOP2 problem file: the initial world, and its tasks are the requests at time 0")->required();
     a->app->add_option("--priorities", a->priorities, "Priority table '(defpriorities ...)'")->required();

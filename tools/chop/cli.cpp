@@ -1,0 +1,38 @@
+#include "cli.h"
+
+#include <cstdio>
+#include <exception>
+
+#include "exit_codes.h"
+
+namespace chop::tool {
+
+int run_commands(std::vector<Command> commands, int argc, char** argv) {
+  // Unnamed: CLI11 names it after argv[0], which `chop serve` hands on to chop-serve.
+  CLI::App app{"chop: a SHOP2/JSHOP2-compatible HTN planner for service robots"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", VERSION_TEXT);
+  for (auto& c : commands) c.add(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return USAGE_ERROR;
+  }
+  try {
+    for (auto& c : commands)
+      if (c.selected()) return c.run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "chop: internal error: %s\n", e.what());
+    return INTERNAL_ERROR;
+  }
+  return USAGE_ERROR;
+}
+
+}  // namespace chop::tool
