@@ -13,5 +13,7 @@ target_include_directories(chop
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/chop/detail>)
 target_compile_features(chop PUBLIC cxx_std_20)
-target_link_libraries(chop PUBLIC nlohmann_json::nlohmann_json fmt::fmt PRIVATE chop_warnings ${CMAKE_DL_LIBS})
+# fmt header-only: four files use it, and its shared library was one more for every chop
+# program to load at start (docs/performance.md, start-up).
+target_link_libraries(chop PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt-header-only chop_warnings ${CMAKE_DL_LIBS})
 set_target_properties(chop PROPERTIES POSITION_INDEPENDENT_CODE ON)

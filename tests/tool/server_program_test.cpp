@@ -32,7 +32,7 @@ const char* const kNetworkLibraries[] = {"libcpp-httplib", "libssl", "libcrypto"
 
 TEST(ServerProgram, ChopLoadsNoHttpOrTlsLibrary) {
   std::string chop = loaded_libraries(CHOP_TOOL);
-  ASSERT_NE(chop.find("libstdc++"), std::string::npos) << chop;  // ldd did list something
+  ASSERT_NE(chop.find("libc.so"), std::string::npos) << chop;  // ldd did list something
   for (const char* lib : kNetworkLibraries) EXPECT_EQ(chop.find(lib), std::string::npos) << lib << " in\n" << chop;
   // The server has them: the names above are the ones cpp-httplib brings.
   std::string server = loaded_libraries(CHOP_SERVE_PROGRAM);

@@ -10,6 +10,15 @@ set_target_properties(chop_tool PROPERTIES OUTPUT_NAME chop RUNTIME_OUTPUT_DIREC
 target_link_libraries(chop_tool PRIVATE chop_cli chop::journal chop_warnings)
 # Plugins (--plugin) call chop's own functions (chop::Value).
 set_target_properties(chop_tool PROPERTIES ENABLE_EXPORTS ON)
+# The C++ runtime linked into chop: the dynamic loader's relocation of libstdc++.so was
+# most of what remained of chop's start-up (docs/performance.md, start-up). chop exports
+# its symbols (above), so a plugin's own libstdc++.so binds to chop's copy. Not with the
+# sanitizers, which replace operator new and delete in the shared runtime.
+include(CMakeDependentOption)
+cmake_dependent_option(CHOP_STATIC_LIBSTDCXX "Link libstdc++ and libgcc statically into the chop tool (faster start)" ON "NOT CHOP_SANITIZE" OFF)
+if(CHOP_STATIC_LIBSTDCXX)
+  target_link_options(chop_tool PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 add_executable(chop_serve_tool serve_main.cpp serve_command.cpp)
 set_target_properties(chop_serve_tool PROPERTIES OUTPUT_NAME chop-serve RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} ENABLE_EXPORTS ON)

@@ -9,5 +9,11 @@
 int main(int argc, char** argv) {
   using namespace chop::tool;
   if (argc > 1 && std::strcmp(argv[1], "serve") == 0) return exec_server(argv);
-  return run_commands({check_command(), plan_command(), validate_command(), run_command(), serve_launcher(argv), convert_command()}, argc, argv);
+  return run_commands({{"check", check_command},
+                       {"plan", plan_command},
+                       {"validate", validate_command},
+                       {"run", run_command},
+                       {"serve", [argv] { return serve_launcher(argv); }},
+                       {"convert", convert_command}},
+                      argc, argv);
 }

@@ -4,4 +4,4 @@
 // so its help reads as `chop serve`'s.
 #include "cli.h"
 
-int main(int argc, char** argv) { return chop::tool::run_commands({chop::tool::serve_command()}, argc, argv); }
+int main(int argc, char** argv) { return chop::tool::run_commands({{"serve", chop::tool::serve_command}}, argc, argv); }
