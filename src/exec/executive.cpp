@@ -529,7 +529,7 @@ bool Executive::plan_alone(uint32_t r, World& projected, std::string& why) {
     if (plan) q.work = {q.task};
   }
   if (!plan) {
-    why = explain_failure(model_, functions_, projected.atoms(), q.task, search_why);
+    why = explain_failure(model_, functions_, projected, q.task, search_why);
     return false;
   }
   Segment s;
@@ -539,7 +539,7 @@ bool Executive::plan_alone(uint32_t r, World& projected, std::string& why) {
   s.step_request.assign(plan->steps.size(), r);
   double length = 0;
   for (const auto& step : plan->steps) {
-    std::optional<ActionEffects> fx = action_effects(model_, functions_, projected.atoms(), step.action, nullptr);
+    std::optional<ActionEffects> fx = action_effects(model_, functions_, projected, step.action, nullptr);
     if (fx) projected.apply(fx->changes);
     length += duration_of(step.action, step.cost);
   }

@@ -104,10 +104,9 @@ private:
   state::State& state_;
 };
 
-}  // namespace
-
-std::optional<ActionEffects> action_effects(const lang::Model& model, const logic::FunctionTable& functions,
-                                            const std::vector<TermId>& world, TermId action, std::string* why) {
+// The effects of `action` in `state` (which holds the world; left changed).
+std::optional<ActionEffects> effects_in(const lang::Model& model, const logic::FunctionTable& functions, state::State& state, TermId action,
+                                        std::string* why) {
   lang::TermStore& terms = *model.terms;
   auto say = [&](std::string s) {
     if (why) *why = std::move(s);
@@ -117,8 +116,6 @@ std::optional<ActionEffects> action_effects(const lang::Model& model, const logi
     return say(lang::term_text(terms, action) + " is not an action");
   auto it = model.domain.operators_by_name.find(terms.symbol_of(terms.head(action)));
   if (it == model.domain.operators_by_name.end()) return say("no operator does " + lang::term_text(terms, action));
-  state::State state(terms);
-  for (TermId a : world) state.add(a);
   logic::Engine engine(model.domain, terms, functions, state);
   std::string problem = "no operator head matches " + lang::term_text(terms, action);
   for (uint32_t oi : it->second) {
@@ -154,21 +151,20 @@ std::optional<ActionEffects> action_effects(const lang::Model& model, const logi
   return say(problem);
 }
 
-std::string explain_failure(const lang::Model& model, const logic::FunctionTable& functions,
-                            const std::vector<TermId>& world, TermId task, const std::string& fallback) {
+// Why `task` cannot be done in `state` (which holds the world; left changed).
+std::string explain_in(const lang::Model& model, const logic::FunctionTable& functions, state::State& state, TermId task,
+                       const std::string& fallback) {
   lang::TermStore& terms = *model.terms;
   std::string text = lang::term_text(terms, task);
   if (terms.kind(task) != TermKind::CONS || terms.kind(terms.head(task)) != TermKind::SYMBOL) return text + " is not a task";
   lang::SymbolId name = terms.symbol_of(terms.head(task));
   if (model.domain.operators_by_name.count(name)) {
     std::string why;
-    if (!action_effects(model, functions, world, task, &why)) return why;
+    if (!effects_in(model, functions, state, task, &why)) return why;
     return fallback;
   }
   auto it = model.domain.methods_by_name.find(name);
   if (it == model.domain.methods_by_name.end()) return "no method or operator does '" + model.name(name) + "'";
-  state::State state(terms);
-  for (TermId a : world) state.add(a);
   logic::Engine engine(model.domain, terms, functions, state);
   bool head = false;
   try {
@@ -194,6 +190,65 @@ std::string explain_failure(const lang::Model& model, const logic::FunctionTable
   }
   if (!head) return "no method head matches " + text;
   return "no method for " + text + " applies in the current state (no branch's precondition holds)";
+}
+
+// A state holding `world`: built from its atoms, or the world's kept one when it is free.
+class WorldState {
+public:
+  WorldState(const lang::TermStore& terms, const World& world) {
+    state::ReusableState& kept = world.kept_state(terms);
+    if (!kept.busy()) {
+      kept_ = &kept;
+      state_ = &kept.hold(world.atoms());
+    } else {
+      own_.emplace(terms);
+      for (TermId a : world.atoms()) own_->add(a);
+      state_ = &*own_;
+    }
+  }
+  ~WorldState() {
+    if (kept_) kept_->release();
+  }
+  WorldState(const WorldState&) = delete;
+  WorldState& operator=(const WorldState&) = delete;
+  state::State& state() { return *state_; }
+
+private:
+  state::ReusableState* kept_ = nullptr;
+  std::optional<state::State> own_;
+  state::State* state_ = nullptr;
+};
+
+state::State built_from(const lang::TermStore& terms, const std::vector<TermId>& world) {
+  state::State state(terms);
+  for (TermId a : world) state.add(a);
+  return state;
+}
+
+}  // namespace
+
+std::optional<ActionEffects> action_effects(const lang::Model& model, const logic::FunctionTable& functions,
+                                            const std::vector<TermId>& world, TermId action, std::string* why) {
+  state::State state = built_from(*model.terms, world);
+  return effects_in(model, functions, state, action, why);
+}
+
+std::optional<ActionEffects> action_effects(const lang::Model& model, const logic::FunctionTable& functions, const World& world, TermId action,
+                                            std::string* why) {
+  WorldState state(*model.terms, world);
+  return effects_in(model, functions, state.state(), action, why);
+}
+
+std::string explain_failure(const lang::Model& model, const logic::FunctionTable& functions, const std::vector<TermId>& world, TermId task,
+                            const std::string& fallback) {
+  state::State state = built_from(*model.terms, world);
+  return explain_in(model, functions, state, task, fallback);
+}
+
+std::string explain_failure(const lang::Model& model, const logic::FunctionTable& functions, const World& world, TermId task,
+                            const std::string& fallback) {
+  WorldState state(*model.terms, world);
+  return explain_in(model, functions, state.state(), task, fallback);
 }
 
 }  // namespace chop::exec

@@ -4,6 +4,7 @@
 // takes them), and applied as a list of changes when it finishes.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_set>
@@ -12,6 +13,7 @@
 #include "exec/events.h"
 #include "lang/model.h"
 #include "logic/functions.h"
+#include "state/reusable_state.h"
 
 namespace chop::exec {
 
@@ -38,15 +40,27 @@ public:
   // Deletions first, then additions, like an operator's effects.
   void apply(const WorldChange& change);
 
+  // The planner state that action_effects() and explain_failure() on this world use,
+  // shared with its copies (a projected world is a copy a few actions on): brought to
+  // each call's world by what differs instead of built from every atom.
+  state::ReusableState& kept_state(const lang::TermStore& terms) const {
+    if (!kept_) kept_ = std::make_shared<state::ReusableState>(terms);
+    return *kept_;
+  }
+
 private:
   std::vector<lang::TermId> atoms_;  // in insertion order, as the planner enumerates them
   std::unordered_set<lang::TermId> present_;
+  mutable std::shared_ptr<state::ReusableState> kept_;
 };
 
 // The effects of `action` (!name args...) in the world; nullopt, with `why` set, when
 // no operator matches, no satisfier of its precondition holds, or its effects fail.
 std::optional<ActionEffects> action_effects(const lang::Model& model, const logic::FunctionTable& functions,
                                             const std::vector<lang::TermId>& world, lang::TermId action, std::string* why);
+// The same on a World, with its kept state (World::kept_state): what the executive calls.
+std::optional<ActionEffects> action_effects(const lang::Model& model, const logic::FunctionTable& functions, const World& world,
+                                            lang::TermId action, std::string* why);
 
 // Why a task cannot be done in the world, as far as one level of decomposition shows:
 // "no method or operator does 'foo'", "no branch of any method for (emergency_fall person2)
@@ -54,5 +68,7 @@ std::optional<ActionEffects> action_effects(const lang::Model& model, const logi
 // `fallback` is used when the first level does apply (the failure is further down).
 std::string explain_failure(const lang::Model& model, const logic::FunctionTable& functions,
                             const std::vector<lang::TermId>& world, lang::TermId task, const std::string& fallback);
+std::string explain_failure(const lang::Model& model, const logic::FunctionTable& functions, const World& world, lang::TermId task,
+                            const std::string& fallback);
 
 }  // namespace chop::exec

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -277,12 +278,13 @@ void problem_tasks(const lang::TaskTree& t, std::vector<TermId>& out) {
 
 class Search {
 public:
-  Search(const lang::Model& model, const logic::FunctionTable& functions, const SearchLimits& limits, SearchResult& result,
+  // `state` is empty, or holds the atoms run() is given already (held_atoms).
+  Search(const lang::Model& model, const logic::FunctionTable& functions, state::State& state, const SearchLimits& limits, SearchResult& result,
          const std::function<bool(const Plan&)>& on_plan)
       : model_(model),
         domain_(model.domain),
         terms_(*model.terms),
-        state_(terms_),
+        state_(state),
         engine_(domain_, terms_, functions, state_),
         functions_(functions),
         limits_(limits),
@@ -291,7 +293,8 @@ public:
 
   uint64_t satisfier_checks() const { return engine_.stats().atom_checks; }
   // Returns false when the search must stop (a limit, or enough plans).
-  bool run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, uint32_t part, const lang::Expr* goal, uint32_t goal_vars);
+  bool run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, uint32_t part, const lang::Expr* goal, uint32_t goal_vars,
+           bool held_atoms);
 
 private:
   enum class Phase : uint8_t { START, NEXT_CANDIDATE, OP_ALT, OP_APPLY, OP_CHILD_DONE, OP_NEXT, M_ALT, M_BRANCH, M_EXPAND, M_CHILD_DONE, M_NEXT };
@@ -357,7 +360,7 @@ private:
   const lang::Model& model_;
   const lang::Domain& domain_;
   TermStore& terms_;
-  state::State state_;
+  state::State& state_;
   logic::Engine engine_;
   const logic::FunctionTable& functions_;
   const SearchLimits& limits_;
@@ -831,7 +834,8 @@ void Search::record_plan(uint32_t part) {
   if (limits_.keep_final_states) result_.final_states.push_back(state_.atoms());
 }
 
-bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, uint32_t part, const lang::Expr* goal, uint32_t goal_vars) {
+bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, uint32_t part, const lang::Expr* goal, uint32_t goal_vars,
+                 bool held_atoms) {
   goal_ = goal;
   goal_vars_ = goal_vars;
   loops_ = limits_.loop_detection.value_or(false);
@@ -839,8 +843,12 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
   task_repeats_ = loops_ && limits_.prune_task_repeats.value_or(false);
   prune_ = limits_.prune_unreachable.value_or(false);
   if (prune_) reach_ = analyse_reachability(domain_, terms_, atoms);
-  for (TermId a : atoms)
-    if (state_.add(a) && loops_) add_key(state_key_, element_key(kAtomTag, a));
+  if (!held_atoms) {
+    for (TermId a : atoms)
+      if (state_.add(a) && loops_) add_key(state_key_, element_key(kAtomTag, a));
+  } else if (loops_) {
+    for (TermId a : state_.atoms()) add_key(state_key_, element_key(kAtomTag, a));
+  }
   net_.reset(tasks, terms_);
   if (loops_) {
     sequence_ = totally_ordered(domain_, tasks);
@@ -1157,15 +1165,26 @@ SearchLimits resolve_search_defaults(const SearchLimits& limits, const lang::Mod
 
 namespace {
 
+// `kept`, when given and not in use, is the state to plan on, brought to `atoms`; else
+// the search builds its own.
 SearchResult one_pass(const lang::Model& model, const logic::FunctionTable& functions, const std::vector<TermId>& atoms, const lang::TaskTree& tasks,
                       const SearchLimits& limits, uint32_t part, const std::function<bool(const Plan&)>& on_plan, const lang::Expr* goal,
-                      uint32_t goal_vars) {
+                      uint32_t goal_vars, state::ReusableState* kept) {
   SearchResult result;
   auto start = Clock::now();
+  const bool reuse = kept && !kept->busy();
+  std::optional<state::State> own;
+  state::State& st = reuse ? kept->hold(atoms) : own.emplace(*model.terms);
+  struct Release {
+    state::ReusableState* kept;
+    ~Release() {
+      if (kept) kept->release();
+    }
+  } release{reuse ? kept : nullptr};
   {
-    Search search(model, functions, limits, result, on_plan);
+    Search search(model, functions, st, limits, result, on_plan);
     try {
-      search.run(atoms, tasks, part, goal, goal_vars);
+      search.run(atoms, tasks, part, goal, goal_vars, reuse);
       result.stats.satisfier_checks = search.satisfier_checks();
     } catch (const logic::EvalError& e) {
       throw PlanningError(e.what());
@@ -1182,7 +1201,7 @@ SearchResult one_pass(const lang::Model& model, const logic::FunctionTable& func
 // falls short finds again, in the next pass, every plan it found.
 SearchResult deepening(const lang::Model& model, const logic::FunctionTable& functions, const std::vector<TermId>& atoms, const lang::TaskTree& tasks,
                        const SearchLimits& limits, uint32_t part, const std::function<bool(const Plan&)>& on_plan, const lang::Expr* goal,
-                       uint32_t goal_vars) {
+                       uint32_t goal_vars, state::ReusableState* kept) {
   auto start = Clock::now();
   SearchLimits pass = limits;
   pass.keep_plans = true;
@@ -1213,7 +1232,7 @@ SearchResult deepening(const lang::Model& model, const logic::FunctionTable& fun
       }
       pass.node_limit = limits.node_limit - total.nodes;
     }
-    r = one_pass(model, functions, atoms, tasks, pass, part, none, goal, goal_vars);
+    r = one_pass(model, functions, atoms, tasks, pass, part, none, goal, goal_vars, kept);
     total.nodes += r.stats.nodes;
     total.backtracks += r.stats.backtracks;
     total.satisfier_checks += r.stats.satisfier_checks;
@@ -1243,9 +1262,14 @@ SearchResult deepening(const lang::Model& model, const logic::FunctionTable& fun
 
 SearchResult Planner::plan_part(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part,
                                const lang::Expr* goal, uint32_t goal_vars) {
+  return plan_part_on(atoms, tasks, limits, part, goal, goal_vars, reuse_state_ ? &kept_.get(*model_.terms) : nullptr);
+}
+
+SearchResult Planner::plan_part_on(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part,
+                                   const lang::Expr* goal, uint32_t goal_vars, state::ReusableState* kept) {
   SearchLimits l = resolve_search_defaults(limits, model_);
-  if (*l.strategy == SearchStrategy::ITERATIVE_DEEPENING) return deepening(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars);
-  return one_pass(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars);
+  if (*l.strategy == SearchStrategy::ITERATIVE_DEEPENING) return deepening(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars, kept);
+  return one_pass(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars, kept);
 }
 
 SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& limits) {
@@ -1258,7 +1282,9 @@ SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& lim
       l.time_limit_seconds = std::max(1e-9, limits.time_limit_seconds - used);
     }
     const lang::ProblemPart& pp = problem.parts[i];
-    SearchResult r = plan_part(pp.atoms, pp.tasks, l, i, pp.goal ? &*pp.goal : nullptr, pp.goal_vars.count());
+    // Each part once, from its own state: nothing to keep (and its memory is freed
+    // before the plans are written).
+    SearchResult r = plan_part_on(pp.atoms, pp.tasks, l, i, pp.goal ? &*pp.goal : nullptr, pp.goal_vars.count(), nullptr);
     for (auto& p : r.plans) total.plans.push_back(std::move(p));
     total.plans_found += r.plans_found;
     for (auto& st : r.final_states) total.final_states.push_back(std::move(st));

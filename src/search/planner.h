@@ -15,6 +15,7 @@
 #include "search/compat.h"
 #include "search/plan.h"
 #include "search/task_network.h"
+#include "state/reusable_state.h"
 #include "state/state.h"
 
 namespace chop::search {
@@ -126,15 +127,42 @@ public:
   // `goal` (HDDL's :goal, with `goal_vars` variables), when given, must hold in the
   // state a plan leaves; a plan whose final state fails it is not a plan, and the
   // search goes on.
+  // The planner keeps the state of its last plan_part() call and brings it to the next
+  // call's atoms by what differs (state/reusable_state.h): the executive and the
+  // priority orders plan many times from states a few atoms apart. Same plans as a
+  // state built afresh. A call made while another is under way (from on_plan) builds
+  // its own state; plan() never keeps one.
   SearchResult plan_part(const std::vector<lang::TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part = 0,
                          const lang::Expr* goal = nullptr, uint32_t goal_vars = 0);
+  // Off: every plan_part() builds its state from its atoms (to compare, and for tests).
+  void reuse_state(bool on) { reuse_state_ = on; }
 
   // Called for each plan as it is found; returning false stops the search.
   std::function<bool(const Plan&)> on_plan;
 
 private:
+  SearchResult plan_part_on(const std::vector<lang::TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part,
+                            const lang::Expr* goal, uint32_t goal_vars, state::ReusableState* kept);
+
+  // The kept state, made at the first call; a copy of the planner starts without one.
+  class KeptState {
+  public:
+    KeptState() = default;
+    KeptState(const KeptState&) {}
+    KeptState& operator=(const KeptState&) { return *this; }
+    state::ReusableState& get(const lang::TermStore& terms) {
+      if (!state_) state_ = std::make_unique<state::ReusableState>(terms);
+      return *state_;
+    }
+
+  private:
+    std::unique_ptr<state::ReusableState> state_;
+  };
+
   const lang::Model& model_;
   const logic::FunctionTable& functions_;
+  bool reuse_state_ = true;
+  KeptState kept_;
 };
 
 }  // namespace chop::search

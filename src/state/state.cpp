@@ -1,5 +1,7 @@
 #include "state/state.h"
 
+#include <algorithm>
+
 
 namespace chop::state {
 
@@ -50,10 +52,9 @@ uint32_t State::make_slot(TermId atom) {
   if (atom >= slot_index_.size()) slot_index_.resize(static_cast<std::size_t>(atom) + atom / 2 + 64, kNoSlot);
   slot_index_[atom] = s;
   if (slot.arity != kNotInline) insert_inline(preds_[slot.pred], s);
-  if (slot.pred >= pred_seen_.size()) pred_seen_.resize(slot.pred + 1, 0);
-  if (!pred_seen_[slot.pred]) {
-    pred_seen_[slot.pred] = 1;
-    pred_order_.push_back(slot.pred);
+  if (!preds_[slot.pred].used) {
+    preds_[slot.pred].used = true;
+    preds_used_.push_back(slot.pred);
   }
   return s;
 }
@@ -141,6 +142,7 @@ void State::relink(uint32_t s, uint32_t saved) {
 bool State::add(TermId atom) {
   uint32_t s = make_slot(atom);
   if (slots_[s].present) return false;
+  see_pred(slots_[s].pred);
   link_tail(s);
   log_.push_back({Change::ADDED, s, atom, 0});
   return true;
@@ -290,6 +292,81 @@ std::vector<TermId> State::atoms() const {
   for (SymbolId p : pred_order_)
     for (uint32_t s = first(p); s != kNoSlot; s = next(s)) out.push_back(slots_[s].atom);
   return out;
+}
+
+void State::clear() {
+  slots_.clear();
+  links_.clear();
+  slot_index_.clear();
+  chains_.clear();
+  chain_ids_ = ChainIndex{};
+  preds_.clear();
+  pred_order_.clear();
+  pred_seen_.clear();
+  preds_used_.clear();
+  protections_.clear();
+  log_.clear();
+  saved_.clear();
+  present_count_ = 0;
+  assigned_preds_ = 0;
+  for (uint64_t& t : changed_at_) t = ++clock_;  // every cached result is stale
+}
+
+void State::revert() {
+  undo_to(0);
+  for (std::size_t i = std::min(assigned_preds_, pred_order_.size()); i < pred_order_.size(); ++i) pred_seen_[pred_order_[i]] = 0;
+  if (pred_order_.size() > assigned_preds_) pred_order_.resize(assigned_preds_);
+}
+
+void State::assign(const std::vector<TermId>& atoms) {
+  undo_to(0);
+  // Dead slots (atoms held once, not now) cost memory and scans of the inline tables:
+  // past twice the atoms asked for, start again from nothing.
+  if (slots_.size() > 2 * atoms.size() + 4096) clear();
+  // The atoms by predicate, each in its order in `atoms` (a counting sort).
+  bucket_begin_.assign(preds_.size() + 1, 0);
+  for (TermId a : atoms) {
+    SymbolId p = pred_of(a);
+    if (p >= preds_.size()) {
+      preds_.resize(p + 1);
+      bucket_begin_.resize(p + 2, 0);
+    }
+    ++bucket_begin_[p + 1];
+  }
+  for (std::size_t p = 1; p < bucket_begin_.size(); ++p) bucket_begin_[p] += bucket_begin_[p - 1];
+  bucketed_.resize(atoms.size());
+  {
+    std::vector<uint32_t>& next = scratch_next_;
+    next.assign(bucket_begin_.begin(), bucket_begin_.end() - 1);
+    for (TermId a : atoms) bucketed_[next[pred_of(a)]++] = a;
+  }
+  // Per predicate: keep the longest run of its chain that the wanted atoms begin with,
+  // in order (greedily), unlink the rest, and append the wanted atoms after that run.
+  // Only predicates that ever had a slot have atoms to compare; the others get theirs.
+  auto settle = [&](SymbolId p) {
+    uint32_t j = bucket_begin_[p];
+    const uint32_t end = bucket_begin_[p + 1];
+    for (uint32_t s = preds_[p].all.head; s != kNoSlot;) {
+      uint32_t following = slots_[s].next;
+      if (j < end && slots_[s].atom == bucketed_[j]) ++j;
+      else unlink(s);
+      s = following;
+    }
+    for (; j < end; ++j) {
+      uint32_t s = make_slot(bucketed_[j]);
+      if (!slots_[s].present) link_tail(s);
+    }
+  };
+  for (std::size_t i = 0; i < preds_used_.size(); ++i) settle(preds_used_[i]);
+  for (std::size_t p = 0; p + 1 < bucket_begin_.size(); ++p)
+    if (!preds_[p].used && bucket_begin_[p + 1] > bucket_begin_[p]) settle(static_cast<SymbolId>(p));
+  // Predicates in first-seen order, as a fresh state has them.
+  for (SymbolId p : pred_order_) pred_seen_[p] = 0;
+  pred_order_.clear();
+  for (TermId a : atoms) see_pred(pred_of(a));
+  assigned_preds_ = pred_order_.size();
+  log_.clear();
+  saved_.clear();
 }
 
 }  // namespace chop::state

@@ -80,6 +80,19 @@ public:
   // Every present atom, predicates in first-seen order, each in insertion order.
   std::vector<TermId> atoms() const;
 
+  // Makes this state hold exactly `atoms` as a fresh state that added them in that order
+  // would (each predicate's atoms in their order there, predicates first seen in their
+  // order there), changing only what differs from what it holds once the changes since
+  // the last assign() are undone; the undo log then starts empty, so undo_to(0) comes
+  // back here. Planning from a state a few atoms away from the last one then costs those
+  // atoms, not the whole state (state/reusable_state.h).
+  void assign(const std::vector<TermId>& atoms);
+  // Back to what the last assign() made: undo_to(0), and the predicates first seen since
+  // forgotten again.
+  void revert();
+  // Slots made so far (present or not): every atom this state has ever held.
+  std::size_t slot_count() const { return slots_.size(); }
+
 private:
   static constexpr uint8_t kNotInline = 0xff;
   struct Slot {
@@ -155,6 +168,7 @@ private:
   // (not (dont-move ?x)) make for every candidate mostly stay in cache.
   struct PredIndex {
     Chain all;
+    bool used = false;           // has had a slot (listed in preds_used_)
     IdMap first_arg;             // first argument -> index chain
     std::vector<uint32_t> atoms;  // open addressing over slots with inline arguments
     std::size_t atoms_used = 0;
@@ -166,6 +180,23 @@ private:
   uint32_t chain_id(SymbolId pred, uint32_t path, TermId value, bool create);
   std::vector<SymbolId> pred_order_;   // predicates in first-seen order
   std::vector<char> pred_seen_;
+  void see_pred(SymbolId pred) {
+    if (pred >= pred_seen_.size()) pred_seen_.resize(pred + 1, 0);
+    if (!pred_seen_[pred]) {
+      pred_seen_[pred] = 1;
+      pred_order_.push_back(pred);
+    }
+  }
+  SymbolId pred_of(TermId atom) const {
+    uint32_t s = slot_of(atom);
+    return s != kNoSlot ? slots_[s].pred : terms_.symbol_of(terms_.head(atom));
+  }
+  void clear();
+  // assign()'s scratch: the predicates that ever had a slot, and the atoms by predicate.
+  std::vector<SymbolId> preds_used_;
+  std::vector<uint32_t> bucket_begin_, scratch_next_;
+  std::size_t assigned_preds_ = 0;  // pred_order_'s length when assign() returned
+  std::vector<TermId> bucketed_;
   std::unordered_map<TermId, int> protections_;
   BigVector<Change> log_;
   BigVector<uint32_t> saved_;        // links saved by REMOVED changes

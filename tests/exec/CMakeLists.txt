@@ -12,3 +12,5 @@ chop_add_test(exec_online_order_test online_order_test.cpp ${PROJECT_SOURCE_DIR}
 target_include_directories(exec_online_order_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 chop_add_test(exec_public_test public_executive_test.cpp)
 add_dependencies(exec_online_order_test chop_tool)
+# Effects and failures asked of a World's kept state equal those from its atoms afresh.
+chop_add_test(exec_world_state_test world_state_test.cpp)

@@ -6,3 +6,6 @@ chop_add_test(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE chop_soak_lib)
 add_executable(chop_soak soak_main.cpp)
 target_link_libraries(chop_soak PRIVATE chop_soak_lib chop_warnings)
+# A planner that keeps its state between calls plans as one that builds each afresh.
+chop_add_test(soak_reuse_test reuse_test.cpp)
+target_link_libraries(soak_reuse_test PRIVATE chop_soak_lib)
