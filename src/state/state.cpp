@@ -323,29 +323,31 @@ void State::assign(const std::vector<TermId>& atoms) {
   // Dead slots (atoms held once, not now) cost memory and scans of the inline tables:
   // past twice the atoms asked for, start again from nothing.
   if (slots_.size() > 2 * atoms.size() + 4096) clear();
-  // The atoms by predicate, each in its order in `atoms` (a counting sort).
-  bucket_begin_.assign(preds_.size() + 1, 0);
-  for (TermId a : atoms) {
-    SymbolId p = pred_of(a);
-    if (p >= preds_.size()) {
-      preds_.resize(p + 1);
-      bucket_begin_.resize(p + 2, 0);
-    }
-    ++bucket_begin_[p + 1];
+  // The atoms by predicate, each in its order in `atoms` (a counting sort over the
+  // predicates present only: bucket_count_ is all zeros between calls).
+  atom_preds_.resize(atoms.size());
+  present_preds_.clear();
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    SymbolId p = pred_of(atoms[i]);
+    atom_preds_[i] = p;
+    if (p >= preds_.size()) preds_.resize(p + 1);
+    if (p >= bucket_count_.size()) bucket_count_.resize(p + 1, 0);
+    if (bucket_count_[p]++ == 0) present_preds_.push_back(p);
   }
-  for (std::size_t p = 1; p < bucket_begin_.size(); ++p) bucket_begin_[p] += bucket_begin_[p - 1];
+  if (bucket_begin_.size() < bucket_count_.size()) bucket_begin_.resize(bucket_count_.size());
+  uint32_t offset = 0;
+  for (SymbolId p : present_preds_) {
+    bucket_begin_[p] = offset;
+    offset += bucket_count_[p];
+  }
   bucketed_.resize(atoms.size());
-  {
-    std::vector<uint32_t>& next = scratch_next_;
-    next.assign(bucket_begin_.begin(), bucket_begin_.end() - 1);
-    for (TermId a : atoms) bucketed_[next[pred_of(a)]++] = a;
-  }
+  for (std::size_t i = 0; i < atoms.size(); ++i) bucketed_[bucket_begin_[atom_preds_[i]]++] = atoms[i];
+  // bucket_begin_[p] is now the end of p's run; its begin is that minus its count.
   // Per predicate: keep the longest run of its chain that the wanted atoms begin with,
   // in order (greedily), unlink the rest, and append the wanted atoms after that run.
-  // Only predicates that ever had a slot have atoms to compare; the others get theirs.
   auto settle = [&](SymbolId p) {
-    uint32_t j = bucket_begin_[p];
-    const uint32_t end = bucket_begin_[p + 1];
+    uint32_t count = p < bucket_count_.size() ? bucket_count_[p] : 0;
+    uint32_t end = count ? bucket_begin_[p] : 0, j = end - count;
     for (uint32_t s = preds_[p].all.head; s != kNoSlot;) {
       uint32_t following = slots_[s].next;
       if (j < end && slots_[s].atom == bucketed_[j]) ++j;
@@ -357,13 +359,15 @@ void State::assign(const std::vector<TermId>& atoms) {
       if (!slots_[s].present) link_tail(s);
     }
   };
+  // Predicates that ever had a slot may have atoms to drop; the others only get theirs.
   for (std::size_t i = 0; i < preds_used_.size(); ++i) settle(preds_used_[i]);
-  for (std::size_t p = 0; p + 1 < bucket_begin_.size(); ++p)
-    if (!preds_[p].used && bucket_begin_[p + 1] > bucket_begin_[p]) settle(static_cast<SymbolId>(p));
+  for (SymbolId p : present_preds_)
+    if (!preds_[p].used) settle(p);
+  for (SymbolId p : present_preds_) bucket_count_[p] = 0;
   // Predicates in first-seen order, as a fresh state has them.
   for (SymbolId p : pred_order_) pred_seen_[p] = 0;
   pred_order_.clear();
-  for (TermId a : atoms) see_pred(pred_of(a));
+  for (SymbolId p : atom_preds_) see_pred(p);
   assigned_preds_ = pred_order_.size();
   log_.clear();
   saved_.clear();

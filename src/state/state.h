@@ -194,7 +194,8 @@ private:
   void clear();
   // assign()'s scratch: the predicates that ever had a slot, and the atoms by predicate.
   std::vector<SymbolId> preds_used_;
-  std::vector<uint32_t> bucket_begin_, scratch_next_;
+  std::vector<uint32_t> bucket_count_, bucket_begin_;
+  std::vector<SymbolId> atom_preds_, present_preds_;
   std::size_t assigned_preds_ = 0;  // pred_order_'s length when assign() returned
   std::vector<TermId> bucketed_;
   std::unordered_map<TermId, int> protections_;
