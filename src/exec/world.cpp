@@ -197,7 +197,7 @@ class WorldState {
 public:
   WorldState(const lang::TermStore& terms, const World& world) {
     state::ReusableState& kept = world.kept_state(terms);
-    if (!kept.busy()) {
+    if (kept.take()) {
       kept_ = &kept;
       state_ = &kept.hold(world.atoms());
     } else {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <unordered_set>
@@ -42,16 +43,21 @@ public:
 
   // The planner state that action_effects() and explain_failure() on this world use,
   // shared with its copies (a projected world is a copy a few actions on): brought to
-  // each call's world by what differs instead of built from every atom.
+  // each call's world by what differs instead of built from every atom. One caller at a
+  // time uses it (ReusableState::take); the others build their own.
   state::ReusableState& kept_state(const lang::TermStore& terms) const {
-    if (!kept_) kept_ = std::make_shared<state::ReusableState>(terms);
-    return *kept_;
+    std::call_once(kept_->made, [&] { kept_->state = std::make_unique<state::ReusableState>(terms); });
+    return *kept_->state;
   }
 
 private:
   std::vector<lang::TermId> atoms_;  // in insertion order, as the planner enumerates them
   std::unordered_set<lang::TermId> present_;
-  mutable std::shared_ptr<state::ReusableState> kept_;
+  struct Kept {
+    std::once_flag made;
+    std::unique_ptr<state::ReusableState> state;
+  };
+  std::shared_ptr<Kept> kept_ = std::make_shared<Kept>();
 };
 
 // The effects of `action` (!name args...) in the world; nullopt, with `why` set, when

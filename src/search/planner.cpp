@@ -1172,7 +1172,7 @@ SearchResult one_pass(const lang::Model& model, const logic::FunctionTable& func
                       uint32_t goal_vars, state::ReusableState* kept) {
   SearchResult result;
   auto start = Clock::now();
-  const bool reuse = kept && !kept->busy();
+  const bool reuse = kept && kept->take();
   std::optional<state::State> own;
   state::State& st = reuse ? kept->hold(atoms) : own.emplace(*model.terms);
   struct Release {

@@ -5,6 +5,7 @@
 // (State::assign), and gives the same answers as a state built afresh.
 #pragma once
 
+#include <atomic>
 #include <vector>
 
 #include "state/state.h"
@@ -15,14 +16,15 @@ class ReusableState {
 public:
   explicit ReusableState(const lang::TermStore& terms) : state_(terms) {}
 
-  // Whether a caller holds the state now (a call made while another is under way, from
-  // a callback, must build its own).
-  bool busy() const { return busy_; }
+  // Takes the state for one caller, until release(); false when another has it (a call
+  // made from a callback of one under way, or from another thread), which then builds
+  // a state of its own.
+  bool take() { return !busy_.exchange(true, std::memory_order_acquire); }
+  void release() { busy_.store(false, std::memory_order_release); }
 
-  // The state holding exactly `atoms`, as if built by adding them in order, for one
-  // caller at a time until release(); whatever it changed is undone at the next hold().
+  // For the caller that took it: the state holding exactly `atoms`, as if built by adding
+  // them in order; whatever the caller changes is undone at the next hold().
   State& hold(const std::vector<TermId>& atoms) {
-    busy_ = true;
     if (atoms == held_) {
       state_.revert();
     } else {
@@ -31,12 +33,11 @@ public:
     }
     return state_;
   }
-  void release() { busy_ = false; }
 
 private:
   State state_;
   std::vector<TermId> held_;  // the atoms state_ holds at undo_to(0)
-  bool busy_ = false;
+  std::atomic<bool> busy_{false};
 };
 
 }  // namespace chop::state

@@ -104,5 +104,66 @@ TEST(KeptState, PlansAsAFreshStateOnGeneratedDomains) {
   std::printf("%llu calls compared, %llu from a plan's final state\n", static_cast<unsigned long long>(compared), static_cast<unsigned long long>(with_plans));
 }
 
+// A plan_part() called from on_plan while the kept state is in use (plans streamed, not
+// kept) builds its own state: the outer search goes on unharmed, the inner plans as fresh.
+TEST(KeptState, CallFromOnPlanBuildsItsOwn) {
+  logic::FunctionTable functions;
+  uint64_t inner_calls = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    Generated g = generate(seed);
+    lang::Model model;
+    diag::DiagnosticSink sink;
+    try {
+      lang::load_domain_text(model, "soak-domain.jshop", g.domain, sink);
+      lang::load_problem_text(model, "soak-problem.jshop", g.problem, sink);
+    } catch (const diag::InputError&) {
+      continue;
+    }
+    const lang::ProblemPart& part = model.problems.front().parts.front();
+    search::SearchLimits l;
+    l.node_limit = 1000;
+    l.max_depth = 60;
+    l.max_plans = 3;
+    l.keep_plans = false;
+    search::SearchLimits inner = l;
+    inner.keep_plans = true;
+    inner.keep_final_states = true;
+    std::vector<lang::TermId> shuffled = part.atoms;
+    std::reverse(shuffled.begin(), shuffled.end());
+    search::Planner planner(model, functions), fresh(model, functions);
+    fresh.reuse_state(false);
+    std::vector<std::string> streamed, streamed_fresh, nested;
+    std::string expected;
+    try {
+      expected = outcome(model, fresh.plan_part(shuffled, part.tasks, inner));
+    } catch (const search::PlanningError&) {
+      continue;
+    }
+    bool inside = false;  // on_plan sees the inner call's plans too
+    planner.on_plan = [&](const search::Plan& p) {
+      if (inside) return true;
+      streamed.push_back(std::to_string(p.steps.size()));
+      inside = true;
+      nested.push_back(outcome(model, planner.plan_part(shuffled, part.tasks, inner)));
+      inside = false;
+      ++inner_calls;
+      return true;
+    };
+    fresh.on_plan = [&](const search::Plan& p) {
+      streamed_fresh.push_back(std::to_string(p.steps.size()));
+      return true;
+    };
+    try {
+      planner.plan_part(part.atoms, part.tasks, l);
+      fresh.plan_part(part.atoms, part.tasks, l);
+    } catch (const search::PlanningError&) {
+      continue;
+    }
+    ASSERT_EQ(streamed, streamed_fresh) << "seed " << seed;
+    for (const std::string& n : nested) ASSERT_EQ(n, expected) << "seed " << seed;
+  }
+  EXPECT_GT(inner_calls, 20u);
+}
+
 }  // namespace
 }  // namespace chop::soak

@@ -132,6 +132,8 @@ TEST(StateReuse, KeptStateAnswersAsAFreshOne) {
       }
       State fresh(pool.terms);
       for (TermId a : world) fresh.add(a);
+      ASSERT_TRUE(kept.take());
+      ASSERT_FALSE(kept.take());  // one caller at a time
       State& s = kept.hold(world);
       ASSERT_EQ(s.mark(), 0u);
       expect_same(s, fresh, pool, round);
@@ -152,6 +154,7 @@ TEST(StateReuse, ManyDeadSlotsStartAgain) {
   for (int round = 0; round < 40; ++round) {
     std::vector<TermId> world;
     for (int k = 0; k < 300; ++k) world.push_back(terms.cons(terms.symbol(at), terms.list({terms.number(round * 1000.0 + k)})));
+    ASSERT_TRUE(kept.take());
     State& s = kept.hold(world);
     most = std::max(most, s.slot_count());
     State fresh(terms);
