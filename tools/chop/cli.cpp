@@ -12,7 +12,7 @@ int run_commands(const std::vector<CommandEntry>& entries, int argc, char** argv
   // Unnamed: CLI11 names it after argv[0], which `chop serve` hands on to chop-serve.
   CLI::App app{"chop: a SHOP2/JSHOP2-compatible HTN planner for service robots"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", VERSION_TEXT);
+  app.set_version_flag("--version", "chop " CHOP_VERSION);
   std::vector<Command> commands;
   for (const auto& e : entries)
     if (argc > 1 && std::strcmp(argv[1], e.name) == 0) commands.push_back(e.make());
@@ -31,6 +31,9 @@ int run_commands(const std::vector<CommandEntry>& entries, int argc, char** argv
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return USAGE_ERROR;
+  } catch (const diag::InputError& e) {  // a file an option reads while parsing (serve --config)
+    std::fputs(diag::render(e.diagnostic()).c_str(), stderr);
+    return INPUT_ERROR;
   }
   try {
     for (auto& c : commands)

@@ -10,9 +10,6 @@
 
 namespace chop::tool {
 
-// The text of `chop --version`.
-inline constexpr const char* VERSION_TEXT = "chop 0.1.0";
-
 // A subcommand by its name, made only when needed: declaring a subcommand's options
 // costs CLI11 time and memory that grow with their number (about half of
 // `chop --version` once the libraries are loaded).
