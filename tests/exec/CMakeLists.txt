@@ -14,3 +14,7 @@ chop_add_test(exec_public_test public_executive_test.cpp)
 add_dependencies(exec_online_order_test chop_tool)
 # Effects and failures asked of a World's kept state equal those from its atoms afresh.
 chop_add_test(exec_world_state_test world_state_test.cpp)
+# Several robots: the concurrency rule, the allocation, the public executive with robots,
+# single-robot output unchanged (tests/exec/golden), every run replayed by fleet_replay.h.
+chop_add_test(exec_fleet_test fleet_test.cpp)
+add_dependencies(exec_fleet_test chop_tool)
