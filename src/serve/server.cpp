@@ -326,11 +326,15 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
   if (service.replayed() > 0) std::printf("chop serve: replayed %zu journal lines, time goes on from %.3f\n", service.replayed(), offset);
   std::fflush(stdout);
 
+  std::atomic<bool> listen_returned{false};
   std::thread stopper([&] {
     int sig = 0;
     sigwait(&stop_signals, &sig);
     g_stopping = true;
     service.stop_events();
+    // A signal that comes after "listening" is printed but before the accept loop runs:
+    // stop() then finds nothing to stop, and the loop would run on. Wait for the loop.
+    while (!svr.is_running() && !listen_returned) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     svr.stop();
   });
   std::thread leases([&] {
@@ -348,6 +352,7 @@ int run_server(Executive& ex, const ExecutiveOptions& exec_options, const Server
     }
   });
   svr.listen_after_bind();
+  listen_returned = true;
   g_stopping = true;
   pthread_kill(stopper.native_handle(), SIGTERM);  // if the server stopped on its own
   stopper.join();
