@@ -45,7 +45,7 @@ TEST(ServerProgram, HelpListsServeAndServeHelpIsTheServers) {
   EXPECT_NE(top.out.find("  serve  "), std::string::npos) << top.out;
   RunResult serve = run_chop({"serve", "--help"}, "server-help");
   EXPECT_EQ(serve.exit_code, 0) << serve.err;
-  EXPECT_NE(serve.out.find(std::string(CHOP_TOOL) + " serve [OPTIONS] domain problem"), std::string::npos) << serve.out;
+  EXPECT_NE(serve.out.find(std::string(CHOP_TOOL) + " serve [OPTIONS] [domain] [problem]"), std::string::npos) << serve.out;
   EXPECT_NE(serve.out.find("--journal"), std::string::npos) << serve.out;
 }
 
