@@ -121,7 +121,19 @@ Node::Node(ros::NodeHandle& nh, const NodeConfig& config) : nh_(nh), config_(con
   // Waits for skill servers and timeouts run off this wall-clock tick, so that neither
   // depends on a simulated clock that may stand still.
   tick_ = nh_.createSteadyTimer(ros::WallDuration(0.01), &Node::on_tick, this);
+  servers_checked_at_ = ros::SteadyTime::now() + ros::WallDuration(config_.server_wait);
   pump();
+}
+
+void Node::warn_missing_servers() {
+  servers_checked_ = true;
+  for (const std::string& robot : robots_) {
+    if (robot.empty()) continue;
+    const std::string& server = config_.robot_servers.at(robot);
+    if (!client(server).isServerConnected())
+      ROS_WARN_STREAM("robot " << robot << ": no skill server '" << server << "' after " << config_.server_wait
+                               << " s; its actions fail until one appears");
+  }
 }
 
 void Node::set_up_robots() {
@@ -327,6 +339,7 @@ void Node::send(InFlight& f) {
 
 void Node::on_tick(const ros::SteadyTimerEvent&) {
   const ros::SteadyTime t = ros::SteadyTime::now();
+  if (!servers_checked_ && t >= servers_checked_at_) warn_missing_servers();
   // A failure report pumps, which may give other robots actions: walk the robots, not the map.
   for (const std::string& robot : robots_) {
     auto it = flights_.find(robot);

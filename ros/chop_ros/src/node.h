@@ -99,6 +99,8 @@ private:
   // robots_: the problem's robots, or one empty name for its one implicit robot; each
   // robot's server from ~robot_servers (checked against the problem), connected at once.
   void set_up_robots();
+  // Once, ~server_wait after start: a warning for each robot whose server is not there.
+  void warn_missing_servers();
   std::string server_for(const std::string& robot, const std::string& op) const;
   const InFlight* flight_of_request(uint32_t request) const;
   SkillClient& client(const std::string& server);
@@ -118,6 +120,8 @@ private:
   std::vector<std::string> robots_;               // in the problem's order; {""}: one implicit robot
   std::map<std::string, InFlight> flights_;       // robot -> its action given out
   ros::SteadyTimer tick_;
+  ros::SteadyTime servers_checked_at_;
+  bool servers_checked_ = false;
   bool pumping_ = false;
 };
 
