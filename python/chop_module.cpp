@@ -825,6 +825,16 @@ the state (an unknown id, done() for an action not running) raises chop.StateErr
           },
           py::kw_only(), py::arg("add") = Strings{}, py::arg("delete") = Strings{}, py::arg("time") = py::none(), py::arg("source") = "world",
           py::arg("robot") = "", "The sensors saw the world change (robot: whose sensors, for the log); the next action boundary replans.")
+      .def(
+          "set_in_service",
+          [](PyExecutive& e, const std::string& robot, bool in_service, OptTime time) {
+            e.call_checked([&] { e.ex.set_in_service(robot, in_service, time); });
+          },
+          py::arg("robot"), py::arg("in_service"), py::kw_only(), py::arg("time") = py::none(),
+          "Takes a robot out of service (False) or puts it back (True): out of service it is given nothing, the others share its "
+          "requests, and what only it can do waits for it.")
+      .def("in_service", [](PyExecutive& e, const std::string& robot) { return e.call([&] { return e.ex.in_service(robot); }); }, py::arg("robot"),
+           "Whether the robot is in service.")
       .def("note", [](PyExecutive& e, const std::string& text, OptTime time) { e.call_checked([&] { e.ex.note(text, time); }); }, py::arg("text"), py::kw_only(),
            py::arg("time") = py::none(), "A line of your own in the log.")
       .def_property_readonly("running", [](PyExecutive& e) { return e.call([&] { return e.ex.running(); }); },

@@ -300,6 +300,15 @@ public:
   void update_world(const WorldChange& changes, std::optional<double> time = std::nullopt, const std::string& source = "world",
                     const std::string& robot = "");
 
+  // With several robots: takes a robot out of service (its skill server is gone, it is
+  // charging, it is being repaired) or puts it back. Out of service it is given nothing:
+  // its current request goes back to the pool (at once, or when its running action is
+  // reported), the robots in service share the requests, and a request only it can do, or
+  // pinned to it, waits for it (never impossible on that account). Logged when it changes.
+  // StateError UNKNOWN_ROBOT with one implicit robot, or for a name that is no robot.
+  void set_in_service(const std::string& robot, bool in_service, std::optional<double> time = std::nullopt);
+  bool in_service(const std::string& robot) const;
+
   // A line of the caller's own in the log.
   void note(const std::string& text, std::optional<double> time = std::nullopt);
 

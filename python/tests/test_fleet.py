@@ -85,6 +85,23 @@ def test_a_pinned_request_waits_for_its_robot():
     assert ex.next_action("r2", time=0).text == "(!go r2 dock room1)"
 
 
+def test_a_robot_out_of_service_is_given_nothing_until_it_is_back():
+    # r2 stands beside anna, but its skill server is down: r1 takes the fall.
+    ex = executive("(robot r1) (robot r2) (at r1 dock) (at r2 room1) (can-lift r1) (can-lift r2)"
+                   " (resident-at anna room1) (on-floor anna)")
+    ex.set_in_service("r2", False, time=0)
+    assert not ex.in_service("r2")
+    fall = ex.submit("(emergency_fall anna)", time=0)
+    assert ex.next_action("r2", time=0) is None
+    assert ex.next_action("r1", time=0).robot == "r1"
+    assert ex.request(fall).robot == "r1"
+    ex.set_in_service("r2", True, time=1)
+    assert ex.in_service("r2")
+    with pytest.raises(chop.StateError) as e:
+        ex.set_in_service("r9", False)
+    assert e.value.kind == "unknown_robot"
+
+
 def test_the_simulation_runs_the_fleet_baselines():
     sim = chop.Simulation()
     sim.load_domain(CAREHOME / "domain.jshop")

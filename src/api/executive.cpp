@@ -456,6 +456,22 @@ void Executive::update_world(const WorldChange& changes, std::optional<double> t
   else m.fleet->change_world(c, m.at(time), who);
 }
 
+void Executive::set_in_service(const std::string& robot, bool in_service, std::optional<double> time) {
+  Impl& m = *impl_;
+  m.need_started();
+  if (!m.fleet) throw StateError(StateError::Kind::UNKNOWN_ROBOT, "set_in_service: the problem names no robots (no (robot NAME) atoms)");
+  if (robot.empty()) throw StateError(StateError::Kind::ROBOT_NEEDED, "set_in_service: name the robot (the robots: " + m.robot_list() + ")");
+  m.fleet->set_in_service(m.slot(robot, "set_in_service"), in_service, m.at(time));
+}
+
+bool Executive::in_service(const std::string& robot) const {
+  const Impl& m = *impl_;
+  m.need_started();
+  if (!m.fleet) throw StateError(StateError::Kind::UNKNOWN_ROBOT, "in_service: the problem names no robots (no (robot NAME) atoms)");
+  if (robot.empty()) throw StateError(StateError::Kind::ROBOT_NEEDED, "in_service: name the robot (the robots: " + m.robot_list() + ")");
+  return m.fleet->in_service(m.slot(robot, "in_service"));
+}
+
 void Executive::note(const std::string& text, std::optional<double> time) {
   Impl& m = *impl_;
   m.need_started();

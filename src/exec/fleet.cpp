@@ -34,7 +34,8 @@ Fleet::Fleet(const lang::Model& model, const logic::FunctionTable& functions, co
       options_(std::move(options)),
       planner_(model, functions),
       world_(std::move(initial_world), roster_.robots.size()),
-      queues_(roster_.robots.size()) {
+      queues_(roster_.robots.size()),
+      out_of_service_(roster_.robots.size(), 0) {
   if (roster_.robots.empty()) throw std::logic_error("a fleet needs at least one robot");
   finished_.set_categories(table_);
   options_.base.limits.keep_final_states = true;
@@ -178,7 +179,7 @@ std::optional<NextAction> Fleet::next_action(std::size_t robot, double time) {
       finish_requests(robot, time);
       if (dirty_) continue;  // a request needed no action: its robot is free, share again
     }
-    if (rq.requests.empty()) {
+    if (rq.requests.empty() || out_of_service_[robot]) {
       retire_finished();
       return std::nullopt;
     }
@@ -283,6 +284,23 @@ void Fleet::drop(uint32_t r) {
     plans_.erase(r);
     planned_for_.erase(r);
   }
+}
+
+void Fleet::set_in_service(std::size_t robot, bool in_service, double time) {
+  if (in_service == !out_of_service_.at(robot)) return;
+  now_ = std::max(now_, time);
+  out_of_service_[robot] = in_service ? 0 : 1;
+  const std::string& name = roster_.robots[robot].text;
+  if (in_service) {
+    add_log(time, LogKind::NOTE, -1, name + " back in service", static_cast<int>(robot));
+  } else {
+    RobotQueue& rq = queues_[robot];
+    // Its current request goes back to the pool now, unless an action of it is running:
+    // then at that action's end (the replan after it releases it).
+    if (!(rq.running && rq.running->request == static_cast<uint32_t>(rq.current))) release_current(robot);
+    add_log(time, LogKind::NOTE, -1, name + " out of service: the other robots share its requests", static_cast<int>(robot));
+  }
+  dirty_ = true;
 }
 
 bool Fleet::cancel(uint32_t r, double time) {

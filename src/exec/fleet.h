@@ -26,6 +26,12 @@
 // A request that plans for no robot from where the robots are, with nothing queued that
 // could change that, is impossible, with the reason.
 //
+// Out of service. A robot taken out of service (its skill server is gone, it is being
+// charged or repaired) is given nothing: its current request goes back to the pool at
+// once, or at its next action boundary when an action of it is running, and every other
+// request is shared among the robots in service. A request only an out-of-service robot
+// can do, or pinned to one, waits for it and is never called impossible on that account.
+//
 // FleetPolicy::QUICKEST_FINISH is the baseline of fleet managers such as Open-RMF's
 // quickest-finish dispatcher: each request, in arrival order, goes once to the robot that
 // would finish it first after what it already has, and stays there; no categories, no
@@ -93,6 +99,9 @@ public:
   void action_done(std::size_t robot, double time);
   void action_failed(std::size_t robot, const WorldChange& change, double time, const std::string& why = "");
   bool cancel(uint32_t request, double time);
+  // Takes a robot out of service or puts it back (see above); logged when it changes.
+  void set_in_service(std::size_t robot, bool in_service, double time);
+  bool in_service(std::size_t robot) const { return !out_of_service_[robot]; }
   void note(double time, std::string text) { add_log(time, LogKind::NOTE, -1, std::move(text)); }
 
   const Roster& roster() const { return roster_; }
@@ -130,6 +139,7 @@ private:
   void allocate_priority(std::vector<uint32_t> order, std::vector<Projection>& lanes, double time);
   void allocate_quickest_finish(std::vector<uint32_t> order, std::vector<Projection>& lanes, double time);
   void keep_current(std::size_t robot, Projection& lane);
+  void release_current(std::size_t robot);  // its current request back to the pool
   bool keep_running_plan(std::size_t robot, Projection& lane);
   std::optional<Candidate> plan_for(uint32_t request, std::size_t robot, const Projection& lane);
   void give(uint32_t request, std::size_t robot, Candidate c, Projection& lane);
@@ -161,6 +171,7 @@ private:
   FinishedWindow finished_;
   std::vector<uint32_t> open_;                       // unfinished requests, in arrival order
   std::vector<RobotQueue> queues_;                   // per robot
+  std::vector<uint8_t> out_of_service_;              // per robot: 1 while out of service
   std::unordered_map<uint32_t, Segment> plans_;      // request -> its current plan
   std::unordered_map<uint32_t, uint32_t> planned_for_;  // request -> the robot its plan is for
   double now_ = 0.0;

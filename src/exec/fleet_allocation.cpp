@@ -22,6 +22,7 @@ struct Fleet::Projection {
   bool has_steps = false;    // work with steps is queued: the world will have moved
   mutable int64_t state = -1;  // the memo's id of `world`, once asked (-1: not yet)
   int kept_rank = INT_MAX;   // rank of the current request it keeps (INT_MAX: none)
+  bool out = false;          // out of service: given nothing
 };
 
 // A request planned for one robot from that robot's projection.
@@ -65,6 +66,7 @@ void Fleet::replan(double time) {
     RobotQueue& rq = queues_[i];
     lanes[i].world = World(with_self(*model_.terms, world_.planning_view(i).atoms(), &roster_.robots[i]));
     lanes[i].free_at = time;
+    lanes[i].out = out_of_service_[i] != 0;
     if (rq.running) lanes[i].free_at = std::max(time, rq.running_start + duration_of(rq.running->action, rq.running->cost));
     rq.requests.clear();
   }
@@ -141,9 +143,9 @@ std::optional<Fleet::Candidate> Fleet::plan_for(uint32_t r, std::size_t robot, c
 }
 
 // A request that plans for no robot may plan later when something queued or running
-// changes the world; else it never will.
+// changes the world, or when a robot out of service comes back; else it never will.
 bool Fleet::could_change(const std::vector<Projection>& lanes) const {
-  return std::any_of(lanes.begin(), lanes.end(), [](const Projection& l) { return l.has_steps; }) ||
+  return std::any_of(lanes.begin(), lanes.end(), [](const Projection& l) { return l.has_steps || l.out; }) ||
          std::any_of(queues_.begin(), queues_.end(), [](const RobotQueue& q) { return q.running.has_value(); });
 }
 
@@ -175,7 +177,7 @@ std::optional<std::size_t> Fleet::soonest(uint32_t r, const std::vector<Projecti
   std::optional<std::size_t> best;
   const int pinned = requests_[r].pinned;
   for (std::size_t i = 0; i < lanes.size(); ++i) {
-    if (pinned >= 0 && static_cast<int>(i) != pinned) continue;
+    if ((pinned >= 0 && static_cast<int>(i) != pinned) || lanes[i].out) continue;
     found[i] = plan_for(r, i, lanes[i]);
     if (!found[i]) continue;
     if (!best || lanes[i].free_at + found[i]->duration < lanes[*best].free_at + found[*best]->duration - 1e-9) best = i;
@@ -214,15 +216,24 @@ void Fleet::keep_current(std::size_t robot, Projection& lane) {
     keep_running_plan(robot, lane);
     return;
   }
+  if (lane.out) {
+    release_current(robot);
+    return;
+  }
   std::optional<Candidate> c = plan_for(r, robot, lane);
   if (!c) {
     // Not for this robot any more (it failed, the world moved): back to the pool.
-    rq.current = -1;
-    requests_[r].robot = -1;
+    release_current(robot);
     return;
   }
   lane.kept_rank = rank_key(requests_[r]);
   give(r, robot, std::move(*c), lane);
+}
+
+void Fleet::release_current(std::size_t robot) {
+  RobotQueue& rq = queues_[robot];
+  if (rq.current >= 0) requests_[static_cast<uint32_t>(rq.current)].robot = -1;
+  rq.current = -1;
 }
 
 void Fleet::preempt(std::size_t robot, uint32_t by, double time) {
@@ -296,6 +307,7 @@ void Fleet::allocate_quickest_finish(std::vector<uint32_t> order, std::vector<Pr
     Request& q = requests_[r];
     bool kept = std::any_of(queues_.begin(), queues_.end(), [r](const RobotQueue& rq) { return rq.current == static_cast<int>(r); });
     if (kept || is_finished(q.status) || locked(r)) continue;
+    if (q.robot >= 0 && lanes[static_cast<std::size_t>(q.robot)].out) q.robot = -1;  // given out again
     if (q.robot >= 0) {
       std::size_t i = static_cast<std::size_t>(q.robot);
       if (std::optional<Candidate> c = plan_for(r, i, lanes[i])) {
@@ -339,6 +351,8 @@ std::string Fleet::replan_summary(const std::vector<uint32_t>& order) const {
     sep = "; ";
     t += text(q.task) + (locked(r) ? " waits for its running action" : " waits (plans for no robot after the others)");
   }
+  for (std::size_t i = 0; i < queues_.size(); ++i)
+    if (out_of_service_[i]) t += "; " + roster_.robots[i].text + " out of service";
   return t;
 }
 

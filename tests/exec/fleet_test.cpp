@@ -443,6 +443,85 @@ TEST(FleetPublic, CallsThatNameNoRobotOrTheWrongOne) {
   EXPECT_EQ(b->robot, "");
 }
 
+// A robot out of service (its skill server gone, charging) is given nothing: the
+// emergency goes to the other lifter though this one stands nearer; a request only it can
+// do waits for it, never impossible; back in service it serves that request.
+TEST(FleetPublic, ARobotOutOfServiceIsGivenNothingAndWhatOnlyItCanDoWaitsForIt) {
+  Executive ex;
+  ex.load_domain_file(carehome("domain.jshop"));
+  ex.load_problem_text("p.jshop", problem("(robot r1) (robot r3) (at r1 dock) (at r3 room1) (can-lift r1) (can-lift r3) (can-clean r3)"
+                                          " (resident-at anna room2) (on-floor anna) (dirty room1)",
+                                          ""));
+  ex.load_priorities_file(carehome("carehome.priorities"));
+  ex.load_durations_file(carehome("carehome.durations"));
+  ExecutiveOptions o;
+  o.keep_log = true;
+  ex.start(o);
+  EXPECT_TRUE(ex.in_service("r3"));
+  ex.set_in_service("r3", false, 0.0);
+  EXPECT_FALSE(ex.in_service("r3"));
+  uint32_t fall = ex.submit("(emergency_fall anna)", 0.0);
+  uint32_t clean = ex.submit("(clean room1)", 0.0);
+  EXPECT_FALSE(ex.next_action("r3", 0.0)) << "out of service, given nothing";
+  double t = 0.0;
+  std::optional<Action> a;
+  while ((a = ex.next_action("r1", t))) {
+    EXPECT_EQ(a->robot, "r1");
+    EXPECT_EQ(a->request, fall) << "r1 cannot clean: only the fall is its";
+    t += a->duration;
+    ex.done(a->id, t);
+  }
+  EXPECT_EQ(ex.request(fall).state, RequestState::DONE);
+  EXPECT_EQ(ex.request(fall).robots, (std::vector<std::string>{"r1"}));
+  EXPECT_EQ(ex.request(clean).state, RequestState::WAITING) << "only r3 cleans: the cleaning waits for it";
+  EXPECT_FALSE(ex.next_action("r3", t));
+  ex.set_in_service("r3", true, t);
+  while ((a = ex.next_action("r3", t))) {
+    EXPECT_EQ(a->request, clean);
+    t += a->duration;
+    ex.done(a->id, t);
+  }
+  EXPECT_EQ(ex.request(clean).state, RequestState::DONE);
+  bool out_logged = false, back_logged = false;
+  for (const Event& e : ex.log()) {
+    out_logged |= e.robot == "r3" && e.text.find("r3 out of service") == 0;
+    back_logged |= e.robot == "r3" && e.text == "r3 back in service";
+  }
+  EXPECT_TRUE(out_logged);
+  EXPECT_TRUE(back_logged);
+  EXPECT_THROW(ex.set_in_service("r9", false), StateError);
+  EXPECT_THROW(ex.set_in_service("", false), StateError);
+}
+
+// Taken out of service while running an action of its request: the action is reported
+// as usual, then the request goes to the other robot, which carries it on.
+TEST(FleetPublic, ARobotTakenOutOfServiceMidRequestHandsItOnAtItsBoundary) {
+  Executive ex;
+  ex.load_domain_file(carehome("domain.jshop"));
+  ex.load_problem_text("p.jshop", problem("(robot r2) (robot r3) (at r2 dock) (at r3 room1) (can-clean r2) (can-clean r3) (dirty room2)", "(clean room2)"));
+  ex.load_durations_file(carehome("carehome.durations"));
+  ex.start();
+  std::optional<Action> first = ex.next_action("r3", 0.0);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->robot, "r3") << "r3 stands nearer";
+  ex.set_in_service("r3", false, 0.5);
+  ex.done(first->id, first->duration);
+  EXPECT_FALSE(ex.next_action("r3", first->duration));
+  double t = first->duration;
+  std::optional<Action> a;
+  std::size_t r2_actions = 0;
+  while ((a = ex.next_action("r2", t))) {
+    EXPECT_EQ(a->robot, "r2");
+    ++r2_actions;
+    t += a->duration;
+    ex.done(a->id, t);
+  }
+  EXPECT_GT(r2_actions, 0u);
+  RequestInfo info = ex.request(0);
+  EXPECT_EQ(info.state, RequestState::DONE);
+  EXPECT_EQ(info.robots, (std::vector<std::string>{"r3", "r2"}));
+}
+
 TEST(FleetPublic, OneRobotPoliciesAreRefusedWithSeveralRobots) {
   Simulation sim;
   sim.load_domain_file(carehome("domain.jshop"));

@@ -3,6 +3,9 @@ string robot
 # The Execute action server its actions go to ("/r1/execute"), and whether it is connected.
 string server
 bool connected
+# Whether the executive gives it work: false after its server was missing for
+# ~server_wait, true again once the server is there.
+bool in_service
 # The action it runs now (given out, not yet reported) and its id and request; empty,
 # 0 and -1 when it runs none.
 string running

@@ -130,9 +130,36 @@ void Node::warn_missing_servers() {
   for (const std::string& robot : robots_) {
     if (robot.empty()) continue;
     const std::string& server = config_.robot_servers.at(robot);
-    if (!client(server).isServerConnected())
+    if (!client(server).isServerConnected()) {
       ROS_WARN_STREAM("robot " << robot << ": no skill server '" << server << "' after " << config_.server_wait
-                               << " s; its actions fail until one appears");
+                               << " s; out of service until one appears (the other robots share its requests)");
+      take_out_of_service(robot);
+    }
+  }
+}
+
+// The executive gives a robot out of service nothing; what only it can do waits for it.
+void Node::take_out_of_service(const std::string& robot) {
+  if (robot.empty() || !out_of_service_.insert(robot).second) return;
+  ex_.set_in_service(robot, false, now());
+}
+
+// An out-of-service robot whose skill server has appeared is back.
+void Node::bring_back_robots() {
+  bool any = false;
+  for (auto it = out_of_service_.begin(); it != out_of_service_.end();) {
+    if (client(config_.robot_servers.at(*it)).isServerConnected()) {
+      ROS_INFO_STREAM("robot " << *it << ": skill server '" << config_.robot_servers.at(*it) << "' is there; back in service");
+      ex_.set_in_service(*it, true, now());
+      it = out_of_service_.erase(it);
+      any = true;
+    } else {
+      ++it;
+    }
+  }
+  if (any) {
+    publish_feedback();
+    pump();
   }
 }
 
@@ -252,6 +279,7 @@ bool Node::on_schedule(chop_msgs::GetSchedule::Request&, chop_msgs::GetSchedule:
     r.server = config_.robot_servers.at(robot);
     auto c = clients_.find(r.server);
     r.connected = c != clients_.end() && c->second->isServerConnected();
+    r.in_service = ex_.in_service(robot);
     r.running_request = -1;
     if (std::optional<chop::Action> running = ex_.running(robot)) {
       r.running = running->text;
@@ -340,6 +368,7 @@ void Node::send(InFlight& f) {
 void Node::on_tick(const ros::SteadyTimerEvent&) {
   const ros::SteadyTime t = ros::SteadyTime::now();
   if (!servers_checked_ && t >= servers_checked_at_) warn_missing_servers();
+  if (!out_of_service_.empty()) bring_back_robots();
   // A failure report pumps, which may give other robots actions: walk the robots, not the map.
   for (const std::string& robot : robots_) {
     auto it = flights_.find(robot);
@@ -350,7 +379,14 @@ void Node::on_tick(const ros::SteadyTimerEvent&) {
         send(f);
         publish_feedback();
       } else if (t >= f.deadline) {
-        report_failure(robot, {}, "no skill server '" + f.server + "' (waited " + std::to_string(config_.server_wait) + " s)");
+        const std::string server = f.server;
+        // Its server is gone: out of service before the failure is reported, so that the
+        // replan after it gives this robot nothing more until the server is back.
+        if (!robot.empty() && !out_of_service_.count(robot)) {
+          ROS_WARN_STREAM("robot " << robot << ": no skill server '" << server << "'; out of service until one appears");
+          take_out_of_service(robot);
+        }
+        report_failure(robot, {}, "no skill server '" + server + "' (waited " + std::to_string(config_.server_wait) + " s)");
       }
     } else if (t >= f.deadline) {
       f.goal.cancel();

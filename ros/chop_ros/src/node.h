@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,8 @@ private:
   void set_up_robots();
   // Once, ~server_wait after start: a warning for each robot whose server is not there.
   void warn_missing_servers();
+  void take_out_of_service(const std::string& robot);
+  void bring_back_robots();
   std::string server_for(const std::string& robot, const std::string& op) const;
   const InFlight* flight_of_request(uint32_t request) const;
   SkillClient& client(const std::string& server);
@@ -122,6 +125,7 @@ private:
   ros::SteadyTimer tick_;
   ros::SteadyTime servers_checked_at_;
   bool servers_checked_ = false;
+  std::set<std::string> out_of_service_;  // robots whose skill server is not there
   bool pumping_ = false;
 };
 

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Two robots, and r2's skill server is missing: r2's actions fail cleanly (each after
-the node's ~server_wait, with the server's name in the reason), its requests are given
-up after ~max_action_failures, and r1 works on unaffected, its server receiving only r1's
-actions. The executive is not told that r2 is absent (it has no call for that): it keeps
-giving r2 the requests r2 would finish first, and the node fails them instead of waiting.
+"""Two robots, and r2's skill server is missing at the start: ~server_wait after the
+start the node takes r2 out of service (the executive gives it nothing), so no action is
+sent to a server that is not there and nothing fails. Anna's fall goes to r1; the cleaning
+that only r2 can do, and a request pinned to r2, wait (never impossible, never failed).
+When r2's server appears, r2 is back in service and serves them, its server receiving
+only r2's actions.
 """
 import os
 import sys
@@ -32,45 +33,44 @@ class FleetMissingServer(unittest.TestCase):
         rospy.wait_for_service("schedule", 30)
         schedule = rospy.ServiceProxy("schedule", GetSchedule)
         self.assertTrue(wait_until(lambda: any(r.connected for r in schedule().robots), 20))
+        # ~server_wait after the start, r2 (no server) is out of service.
+        self.assertTrue(wait_until(lambda: {r.robot: r.in_service for r in schedule().robots} == {"r1": True, "r2": False}, 20),
+                        [(r.robot, r.connected, r.in_service) for r in schedule().robots])
         self.assertEqual({r.robot: r.connected for r in schedule().robots}, {"r1": True, "r2": False})
+        self.assertTrue(any(e.robot == "r2" and e.text.startswith("r2 out of service") for _, e in log.of_kind("note")),
+                        [e.text for _, e in log.of_kind("note")])
         wait_until(lambda: world.get_num_connections() > 0, 10)
 
-        # Only r2 cleans: its mop waits for /r2/execute, fails, is tried again, and the
-        # request is given up. Meanwhile Anna falls: r1 serves her (r2 counts as mopping).
-        sent = time.monotonic()
-        cleaning = requests.send("(clean lounge)")
+        cleaning = requests.send("(clean lounge)")   # only r2 cleans
+        tv = requests.send("(switch_on tv)", robot="r2")
         n = len(log.of_kind("change"))
         world.publish(WorldChange(add=["(on-floor anna)"], source="camera"))
         self.assertTrue(wait_until(lambda: len(log.of_kind("change")) > n, 10), "the node saw no world change")
         emergency = requests.send("(emergency_fall anna)")
-        # A request pinned to r2 fails the same way.
-        tv = requests.send("(switch_on tv)", robot="r2")
-        for h in (cleaning, tv):
-            result = Requests.finished(h, 30)
-            self.assertIsNotNone(result, "a request for r2 hung")
-            self.assertEqual(result.outcome, "failed", result.reason)
-            self.assertEqual(result.reason, "gave up after 2 failed actions")
-            self.assertEqual(result.failures, 2)
-        # Four actions of r2, one after the other, each failing after the wait (and not
-        # much later: the node never waits on a missing server beyond it).
-        self.assertLess(time.monotonic() - sent, 4 * SERVER_WAIT + 8)
-        fails = [(t, e) for t, e in log.of_kind("fail")]
-        self.assertEqual(len(fails), 4, [e.text for _, e in fails])
-        for t, e in fails:
-            self.assertEqual(e.robot, "r2", e.text)
-            self.assertIn("no skill server '/r2/execute' (waited 1.0", e.text)
-        starts = {e.seq: t for t, e in log.of_kind("start") if e.robot == "r2"}
-        for (failed, e), start in zip(fails, sorted(starts.values())):
-            self.assertGreaterEqual(failed - start, SERVER_WAIT - 0.05)
-            self.assertLess(failed - start, SERVER_WAIT + 2.0)
-
         result = Requests.finished(emergency, 30)
         self.assertIsNotNone(result, "the emergency did not finish")
         self.assertEqual(result.outcome, "done", result.reason)
         self.assertEqual(list(result.robots), ["r1"])
         self.assertEqual(r1.texts(), ["(!go r1 dock room1)", "(!lift r1 anna)", "(!call-nurse r1 anna)"])
+        # r2's requests wait for it: nothing was sent to /r2/execute, nothing failed.
+        rows = {row.task: row for row in schedule().rows}
+        for task in ("(clean lounge)", "(switch_on tv)"):
+            self.assertEqual(rows[task].state, "waiting", (task, rows[task].state, rows[task].reason))
+        self.assertEqual(log.of_kind("fail"), [])
+        self.assertFalse(any(e.robot == "r2" for _, e in log.of_kind("start")))
+
+        # r2's server appears: r2 is back and serves what waited for it.
+        r2 = RobotSkills("/r2/execute", TIME_UNIT)
+        for h in (cleaning, tv):
+            result = Requests.finished(h, 60)
+            self.assertIsNotNone(result, "a request for r2 did not finish once r2 was back")
+            self.assertEqual(result.outcome, "done", result.reason)
+            self.assertEqual(list(result.robots), ["r2"])
+        self.assertTrue(any(e.text == "r2 back in service" for _, e in log.of_kind("note")))
+        self.assertTrue(r2.received())
+        self.assertTrue(all(g.robot == "r2" for g in r2.received()))
         self.assertTrue(all(g.robot == "r1" for g in r1.received()))
-        # The node is idle again, nothing left running on either robot.
+        self.assertEqual(log.of_kind("fail"), [])
         self.assertTrue(wait_until(lambda: all(r.running == "" for r in schedule().robots), 10))
 
 
