@@ -172,12 +172,18 @@ public:
   // Where user functions and comparators are registered before planning.
   FunctionRegistry& functions();
 
+  // Both planning calls first run the static checks `chop check` runs, on the domain and
+  // every problem loaded (once until the next load), and throw chop::Error with the first
+  // error: a task that no operator or method takes, an unbound effect variable, ... With
+  // PlanOptions::compat = Compat::JSHOP2 a task use JSHOP2 1.0.3 plans as a task that
+  // always fails is planned so, and is only a warning.
   PlanResult plan(const PlanOptions& options = {}, std::size_t problem = 0);
   // Plans the problem's requested tasks by priority. Throws chop::Error for a bad table.
   PriorityResult plan_by_priority(const PriorityOptions& options, std::size_t problem = 0);
 
-  // Warnings collected while loading, and one at each construct JSHOP2 1.0.3 plans
-  // differently (which PlanOptions::compat = Compat::JSHOP2 plans as JSHOP2 does).
+  // Warnings collected while loading, those of the static checks (`chop check`), and one
+  // at each construct JSHOP2 1.0.3 plans differently (which PlanOptions::compat =
+  // Compat::JSHOP2 plans as JSHOP2 does).
   std::vector<Diagnostic> warnings() const;
 
   struct Impl;

@@ -234,7 +234,8 @@ public:
   // User functions and comparators, registered before start().
   FunctionRegistry& functions();
 
-  // Checks what was loaded (a domain and a problem are needed) and starts the clock.
+  // Checks what was loaded (a domain and a problem are needed; the static checks of
+  // `chop check` pass, else chop::Error with the first error) and starts the clock.
   void start(const ExecutiveOptions& options = {});
   bool started() const;
   const ExecutiveOptions& options() const;

@@ -4,12 +4,13 @@ import time
 
 import chop
 
-# Six choices of one of eight items each, then a task nothing can do: the search
-# visits every combination before it reports that there is no plan.
+# Six choices of one of eight items each, then an action whose precondition never holds:
+# the search visits every combination before it reports that there is no plan.
 DOMAIN = """(defdomain choose
   ((:operator (!take ?x) ((item ?x)) () ())
+   (:operator (!impossible) ((never)) () ())
    (:method (choose) ((item ?x)) ((!take ?x)))
-   (:method (all) () ((choose) (choose) (choose) (choose) (choose) (choose) (impossible)))))"""
+   (:method (all) () ((choose) (choose) (choose) (choose) (choose) (choose) (!impossible)))))"""
 PROBLEM = "(defproblem p choose ((item a) (item b) (item c) (item d) (item e) (item f) (item g) (item h)) ((all)))"
 
 
@@ -32,11 +33,13 @@ def test_another_thread_runs_while_a_long_plan_runs():
     running.wait()
     before = count
     started = time.perf_counter()
-    result = s.plan()
-    seconds = time.perf_counter() - started
-    during = count - before
-    stop = True
-    t.join()
+    try:
+        result = s.plan()
+        seconds = time.perf_counter() - started
+        during = count - before
+    finally:  # the spinning thread would keep the test process alive
+        stop = True
+        t.join()
     assert result.plans == [] and result.status == "complete"
     assert result.stats.nodes > 100_000
     # Holding the GIL, the spinning thread would get a switch interval (5 ms) or so.

@@ -14,6 +14,7 @@
 #include "io/json_writer.h"
 #include "io/run_html.h"
 #include "io/run_report.h"
+#include "lang/checks.h"
 #include "lang/loader.h"
 #include "lang/printer.h"
 #include "priority/table.h"
@@ -60,9 +61,11 @@ struct Inputs {
     return p.parts.front();
   }
 
-  // Cross-checks once everything is loaded; warnings go to the sink.
+  // Cross-checks once everything is loaded; warnings go to the sink. First the static
+  // checks of `chop check`, as every path runs them (lang/checks.h).
   void check() {
     guarded([&] {
+      lang::require_valid_model(model, sink);
       if (table) priority::check_priorities(*table, model, sink);
       if (durations) exec::check_durations(*durations, model, sink);
     });

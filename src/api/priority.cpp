@@ -50,6 +50,7 @@ priority::PriorityTable read_table(const PriorityOptions& o) {
 
 PriorityResult Session::plan_by_priority(const PriorityOptions& options, std::size_t problem) {
   if (problem >= impl_->model.problems.size()) api::throw_plain("no problem loaded with index " + std::to_string(problem));
+  api::require_checked(*impl_, options.plan.compat);
   priority::PriorityTable table = read_table(options);
   priority::RunOptions ro;
   ro.limits = api::search_limits(options.plan);

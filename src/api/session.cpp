@@ -1,7 +1,7 @@
 #include "api/session_impl.h"
 
 #include "io/text_writer.h"
-#include "lang/jshop2_differences.h"
+#include "lang/checks.h"
 #include "lang/loader.h"
 #include "lang/printer.h"
 
@@ -33,6 +33,20 @@ void rethrow_planning(const search::PlanningError& e) {
   d.message = e.what();
   d.rendered = "error while planning: " + d.message + "\n";
   throw Error(d);
+}
+
+void require_checked(Session::Impl& impl, Compat compat) {
+  bool& checked = impl.checked[compat == Compat::JSHOP2 ? 1 : 0];
+  if (checked) return;
+  lang::CheckOptions options;
+  options.jshop2 = compat == Compat::JSHOP2;
+  diag::DiagnosticSink warnings;  // Session::warnings() reports them
+  try {
+    lang::require_valid_model(impl.model, warnings, options);
+  } catch (const diag::InputError& e) {
+    rethrow_input(e);
+  }
+  checked = true;
 }
 
 void throw_plain(const std::string& message) {
@@ -139,6 +153,7 @@ Session::Session() : impl_(std::make_unique<Impl>()) {}
 Session::~Session() = default;
 
 void Session::load_domain_file(const std::string& path) {
+  impl_->checked[0] = impl_->checked[1] = false;
   try {
     lang::load_domain_file(impl_->model, path, impl_->sink);
   } catch (const diag::InputError& e) {
@@ -146,6 +161,7 @@ void Session::load_domain_file(const std::string& path) {
   }
 }
 void Session::load_domain_text(const std::string& name, const std::string& text) {
+  impl_->checked[0] = impl_->checked[1] = false;
   try {
     lang::load_domain_text(impl_->model, name, text, impl_->sink);
   } catch (const diag::InputError& e) {
@@ -153,6 +169,7 @@ void Session::load_domain_text(const std::string& name, const std::string& text)
   }
 }
 void Session::load_problem_file(const std::string& path) {
+  impl_->checked[0] = impl_->checked[1] = false;
   try {
     lang::load_problem_file(impl_->model, path, impl_->sink);
   } catch (const diag::InputError& e) {
@@ -160,6 +177,7 @@ void Session::load_problem_file(const std::string& path) {
   }
 }
 void Session::load_problem_text(const std::string& name, const std::string& text) {
+  impl_->checked[0] = impl_->checked[1] = false;
   try {
     lang::load_problem_text(impl_->model, name, text, impl_->sink);
   } catch (const diag::InputError& e) {
@@ -172,14 +190,16 @@ FunctionRegistry& Session::functions() { return impl_->registry; }
 std::vector<Diagnostic> Session::warnings() const {
   std::vector<Diagnostic> out;
   for (const auto& d : impl_->sink.items()) out.push_back(api::to_public(d));
-  diag::DiagnosticSink differences;
-  lang::report_jshop2_differences(impl_->model, differences);
-  for (const auto& d : differences.items()) out.push_back(api::to_public(d));
+  diag::DiagnosticSink findings;  // the static checks' warnings with chop's semantics, as plan() runs them
+  lang::check_model(impl_->model, findings);
+  for (const auto& d : findings.items())
+    if (d.severity != diag::Severity::ERROR) out.push_back(api::to_public(d));
   return out;
 }
 
 PlanResult Session::plan(const PlanOptions& options, std::size_t problem) {
   if (problem >= impl_->model.problems.size()) api::throw_plain("no problem loaded with index " + std::to_string(problem));
+  api::require_checked(*impl_, options.compat);
   search::SearchLimits limits = api::search_limits(options);
   search::Planner planner(impl_->model, impl_->functions);
   search::SearchResult r;

@@ -15,6 +15,9 @@ struct Session::Impl {
   diag::DiagnosticSink sink;
   logic::FunctionTable functions;
   logic::TableRegistry registry{functions};
+  // The static checks passed on the model as loaded now, with chop's semantics and with
+  // JSHOP2's; every load clears them.
+  bool checked[2] = {false, false};
 };
 
 namespace api {
@@ -27,6 +30,9 @@ search::SearchLimits search_limits(const PlanOptions& options);
 [[noreturn]] void rethrow_planning(const search::PlanningError& e);
 // A chop::Error for a mistake that has no position in any file.
 [[noreturn]] void throw_plain(const std::string& message);
+// The static checks of `chop check` (lang::check_model) before planning, once per loaded
+// model and semantics: throws chop::Error with the first error.
+void require_checked(Session::Impl& impl, Compat compat);
 }  // namespace api
 
 }  // namespace chop

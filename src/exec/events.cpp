@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lang/printer.h"
+#include "lang/task_uses.h"
 
 namespace chop::exec {
 
@@ -88,6 +89,7 @@ public:
       if (!is_name(head)) expected(head, "a task name, 'fails' or 'change'");
       e.kind = EventKind::REQUEST;
       e.task = term(what);
+      e.task_pos = what.pos();
     }
     options(n, e);
     return e;
@@ -161,27 +163,10 @@ TermId read_task_text(const lang::Model& model, lang::TermStore& terms, std::str
   if (!is_name(n[0])) expected(n[0], "a task name");
   for (std::size_t i = 1; i < n.size(); ++i)
     if (n[i].is_symbol() && !is_name(n[i])) expected(n[i], "a constant (a request holds no variables or keywords)");
-  std::string name = n[0].folded();
-  lang::SymbolId sym = terms.symbols().find(name);
-  const auto& d = model.domain;
-  auto arities = [&](const auto& by_name, const auto& items, std::vector<uint32_t>& out) {
-    if (sym == UINT32_MAX) return;
-    if (auto it = by_name.find(sym); it != by_name.end())
-      for (uint32_t k : it->second) out.push_back(items[k].arity);
-  };
-  std::vector<uint32_t> takes;
-  arities(d.methods_by_name, d.methods, takes);
-  arities(d.operators_by_name, d.operators, takes);
-  if (takes.empty()) expected(n[0], "a task of domain '" + d.name + "' (no method or operator does '" + name + "')");
-  uint32_t given = static_cast<uint32_t>(n.size() - 1);
-  if (std::find(takes.begin(), takes.end(), given) == takes.end()) {
-    std::sort(takes.begin(), takes.end());
-    takes.erase(std::unique(takes.begin(), takes.end()), takes.end());
-    std::string counts;
-    for (std::size_t i = 0; i < takes.size(); ++i) counts += (i ? (i + 1 == takes.size() ? " or " : ", ") : "") + std::to_string(takes[i]);
-    bool one = takes.size() == 1 && takes[0] == 1;
-    diag::fail(n.pos(), "expected " + counts + (one ? " argument" : " arguments") + " for task '" + name + "', found " + std::to_string(given));
-  }
+  // The wording and the place of the static checks' task uses (lang/task_uses.h).
+  const std::string name = n[0].folded();
+  if (lang::TaskUseFault fault = lang::task_use_fault(model, terms.symbols().find(name), name, static_cast<uint32_t>(n.size() - 1)))
+    diag::fail(n.pos(), fault.message);
   return EventsReader(terms).term(n);
 }
 
@@ -209,8 +194,8 @@ void check_events(const EventsFile& events, const lang::Model& model, diag::Diag
   for (const auto& e : events.events) {
     if (e.kind == EventKind::REQUEST) {
       lang::SymbolId s = ts.symbol_of(ts.head(e.task));
-      if (!model.domain.methods_by_name.count(s) && !model.domain.operators_by_name.count(s))
-        sink.warn(e.pos, "no method or operator of domain '" + model.domain.name + "' does the task '" + model.name(s) + "'; it will be reported impossible");
+      const uint32_t arity = static_cast<uint32_t>(ts.elements(e.task).size() - 1);
+      if (lang::TaskUseFault fault = lang::task_use_fault(model, s, model.name(s), arity)) diag::fail(e.task_pos, fault.message);
     } else if (e.kind == EventKind::FAIL && !model.domain.operators_by_name.count(e.op)) {
       sink.warn(e.pos, "domain '" + model.domain.name + "' has no operator '" + model.name(e.op) + "'; this failure never happens");
     }

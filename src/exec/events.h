@@ -35,6 +35,7 @@ struct Event {
   lang::SymbolId op = 0;        // FAIL: the operator name, e.g. !vacuum
   WorldChange change;           // FAIL, CHANGE
   diag::SourcePos pos;
+  diag::SourcePos task_pos;     // REQUEST: where the task is written
 };
 
 struct EventsFile {

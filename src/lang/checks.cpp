@@ -1,6 +1,7 @@
 #include "lang/checks.h"
 
 #include "lang/jshop2_differences.h"
+#include "lang/task_uses.h"
 
 #include <algorithm>
 #include <map>
@@ -99,8 +100,15 @@ public:
       : m_(model), ts_(*model.terms), d_(model.domain), sink_(sink), options_(options) {}
 
   void run() {
-    for (const auto& op : d_.operators) arities_[op.name].insert(op.arity);
-    for (const auto& me : d_.methods) arities_[me.name].insert(me.arity);
+    for (const auto& op : d_.operators) mentioned_.insert(op.name);
+    for (const auto& me : d_.methods) {
+      mentioned_.insert(me.name);
+      for (const auto& b : me.branches) {
+        std::vector<const TaskTree*> atoms;
+        task_atoms(b.tasks, atoms);
+        for (const TaskTree* t : atoms) mentioned_.insert(t->name);
+      }
+    }
     compute_viable();
     compute_reachable();
     for (std::size_t i = 0; i < d_.operators.size(); ++i) check_operator(i);
@@ -109,7 +117,7 @@ public:
     for (const auto& p : m_.problems)
       for (std::size_t i = 0; i < p.parts.size(); ++i) {
         std::vector<std::string> ctx{p.parts.size() > 1 ? "in part " + std::to_string(i + 1) + " of problem '" + p.name + "'" : "in problem '" + p.name + "'"};
-        check_tasks(p.parts[i].tasks, true, false, ctx);
+        check_tasks(p.parts[i].tasks, true, false, ctx, true);
       }
     if (options_.notes && !m_.problems.empty()) report_unreached();
   }
@@ -134,11 +142,6 @@ private:
   static void task_atoms(const TaskTree& t, std::vector<const TaskTree*>& out) {
     if (t.is_atom) out.push_back(&t);
     for (const auto& c : t.children) task_atoms(c, out);
-  }
-
-  bool has_heads(const TaskKey& k) const {
-    auto it = arities_.find(k.name);
-    return it != arities_.end() && it->second.count(k.arity);
   }
 
   // A task is viable when some operator, or some method branch whose tasks are all
@@ -196,31 +199,27 @@ private:
     }
   }
 
-  // Task uses: unknown names and arity mismatches. `in_problem` uses are always needed;
-  // a method's uses matter as much as the method's task does.
-  void check_tasks(const TaskTree& tree, bool reached, bool alternatives, const std::vector<std::string>& ctx) {
+  // Task uses: unknown names and arity mismatches. A problem's uses are always needed;
+  // a method's matter as much as the method's task does. JSHOP2 1.0.3 plans a use that
+  // nothing can do as a task that fails (no operator or method unifies with it), except
+  // a problem task the domain never names, which stops it with an exception
+  // (docs/jshop2-compat.md); --compat jshop2 plans the former as it does.
+  void check_tasks(const TaskTree& tree, bool reached, bool alternatives, const std::vector<std::string>& ctx, bool in_problem = false) {
     std::vector<const TaskTree*> atoms;
     task_atoms(tree, atoms);
     for (const TaskTree* t : atoms) {
-      auto it = arities_.find(t->name);
-      const std::string& n = name(t->name);
-      if (it == arities_.end()) {
-        std::string msg = "unknown task '" + n + "': no " + (is_primitive_name(n) ? "operator" : "method") + " has this name";
-        if (!reached) emit(Severity::WARNING, t->pos, msg + " (no problem task reaches this use)", ctx);
-        else if (alternatives) emit(Severity::WARNING, t->pos, msg + ", so this branch always fails", ctx);
-        else emit(Severity::ERROR, t->pos, msg, ctx);
-        continue;
-      }
-      if (!it->second.count(t->arity)) {
-        std::string takes;
-        std::size_t k = 0;
-        for (uint32_t a : it->second) {
-          takes += k == 0 ? "" : k + 1 == it->second.size() ? " or " : ", ";
-          takes += std::to_string(a);
-          ++k;
-        }
-        bool one = it->second.size() == 1 && *it->second.begin() == 1;
-        emit(Severity::ERROR, t->pos, "expected " + takes + (one ? " argument" : " arguments") + " for task '" + n + "', found " + std::to_string(t->arity), ctx);
+      TaskUseFault fault = task_use_fault(m_, t->name, name(t->name), t->arity);
+      if (!fault) continue;
+      if (fault.kind == TaskUseFault::Kind::UNKNOWN && !in_problem && !reached) {
+        emit(Severity::WARNING, t->pos, fault.message + " (no problem task reaches this use)", ctx);
+      } else if (fault.kind == TaskUseFault::Kind::UNKNOWN && !in_problem && alternatives) {
+        emit(Severity::WARNING, t->pos, fault.message + ", so this branch always fails", ctx);
+      } else if (in_problem && !mentioned_.count(t->name) && fault.kind == TaskUseFault::Kind::UNKNOWN) {
+        emit(Severity::ERROR, t->pos, fault.message + " (JSHOP2 1.0.3 stops with an ArrayIndexOutOfBoundsException when its search reaches it)", ctx);
+      } else if (options_.jshop2) {
+        emit(Severity::WARNING, t->pos, fault.message + "; planned as JSHOP2 1.0.3 plans it, as a task that always fails (--compat jshop2)", ctx);
+      } else {
+        emit(Severity::ERROR, t->pos, fault.message + " (JSHOP2 1.0.3 plans it as a task that always fails; --compat jshop2 plans it so)", ctx);
       }
     }
   }
@@ -373,16 +372,29 @@ private:
   const Domain& d_;
   diag::DiagnosticSink& sink_;
   const CheckOptions& options_;
-  std::map<SymbolId, std::set<uint32_t>> arities_;  // task name -> argument counts of its operators and methods
+  std::set<SymbolId> mentioned_;                    // task names the domain writes anywhere (JSHOP2 gives each an index)
   std::set<TaskKey> viable_;                        // tasks some decomposition can finish
   std::set<TaskKey> reached_;                       // tasks the problems' task lists can lead to
 };
 
 }  // namespace
 
-void check_model(const Model& model, diag::DiagnosticSink& sink, const CheckOptions& options) {
+std::size_t check_model(const Model& model, diag::DiagnosticSink& sink, const CheckOptions& options) {
+  const std::size_t errors_before = sink.count(Severity::ERROR);
   Checker(model, sink, options).run();
-  report_jshop2_differences(model, sink);
+  if (!options.jshop2) report_jshop2_differences(model, sink);
+  return sink.count(Severity::ERROR) - errors_before;
+}
+
+void require_valid_model(const Model& model, diag::DiagnosticSink& sink, const CheckOptions& options) {
+  diag::DiagnosticSink found;
+  check_model(model, found, options);
+  const Diagnostic* first_error = nullptr;
+  for (const auto& d : found.items()) {
+    if (d.severity != Severity::ERROR) sink.add(d);
+    else if (!first_error) first_error = &d;
+  }
+  if (first_error) throw diag::InputError(*first_error);
 }
 
 namespace {

@@ -7,5 +7,6 @@ target_sources(chop PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/printer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/checks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/task_uses.cpp
   ${CMAKE_CURRENT_LIST_DIR}/jshop2_differences.cpp
 )

@@ -231,7 +231,7 @@ TEST(PublicExecutive, BadTasksAreRejectedWithTheirPositionAndChangeNothing) {
   const BadTask cases[] = {
       {"(emergency_fall)", "request:1:1: error: expected 1 argument for task 'emergency_fall', found 0"},
       {"(emergency_fall grandma grandpa)", "request:1:1: error: expected 1 argument for task 'emergency_fall', found 2"},
-      {"(fly_away me)", "request:1:2: error: expected a task of domain 'home-dynamic' (no method or operator does 'fly_away'), found symbol 'fly_away'"},
+      {"(fly_away me)", "request:1:1: error: unknown task 'fly_away': no method has this name"},
       {"(emergency_fall ?who)", "request:1:17: error: expected a constant (a request holds no variables or keywords), found symbol '?who'"},
       {"(emergency_fall person2", "request:1:1: error: expected ')' to close this list, found end of file"},
       {"emergency_fall", "request:1:1: error: expected a task '(name args...)', found symbol 'emergency_fall'"},

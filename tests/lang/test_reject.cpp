@@ -50,7 +50,7 @@ struct RejectCase {
 };
 
 const RejectCase kCases[] = {
-    {"arity_mismatch.jshop", false, "arity_mismatch.jshop:5:7: expected 2 arguments for task '!go', found 1"},
+    {"arity_mismatch.jshop", false, "arity_mismatch.jshop:5:7: expected 2 arguments for task '!go', found 1 (JSHOP2 1.0.3 plans it as a task that always fails; --compat jshop2 plans it so)"},
     {"assign_constant.jshop", false, "assign_constant.jshop:1:40: expected a variable to assign, found symbol 'x'"},
     {"axiom_head_symbol.jshop", false, "axiom_head_symbol.jshop:1:19: expected an axiom head '(predicate args...)', found symbol 'ready'"},
     {"axiom_without_condition.jshop", false, "axiom_without_condition.jshop:1:29: expected a condition after the axiom head, found ')'"},
@@ -95,7 +95,7 @@ const RejectCase kCases[] = {
     {"operator_no_bang.jshop", false, "operator_no_bang.jshop:1:27: expected an operator name starting with '!', found symbol 'a'"},
     {"operator_too_many_parts.jshop", false, "operator_too_many_parts.jshop:1:42: unexpected number 2 after the operator's cost"},
     {"operator_two_parts.jshop", false, "operator_two_parts.jshop:2:31: expected a delete list after the precondition, found ')'"},
-    {"problem_arity_mismatch.jshop", true, "problem_arity_mismatch.jshop:3:4: expected 2 or 3 arguments for task 'move', found 1"},
+    {"problem_arity_mismatch.jshop", true, "problem_arity_mismatch.jshop:3:4: expected 2 or 3 arguments for task 'move', found 1 (JSHOP2 1.0.3 plans it as a task that always fails; --compat jshop2 plans it so)"},
     {"problem_atom_dotted.jshop", true, "problem_atom_dotted.jshop:2:4: expected a ground atom, found a dotted list"},
     {"problem_atom_is_symbol.jshop", true, "problem_atom_is_symbol.jshop:2:4: expected a ground atom, found symbol 'at'"},
     {"problem_call_in_state.jshop", true, "problem_call_in_state.jshop:2:10: expected a ground term in an initial state atom, found a call term"},
@@ -104,7 +104,7 @@ const RejectCase kCases[] = {
     {"problem_odd_parts.jshop", true, "problem_odd_parts.jshop:3:17: expected a task list after the last initial state, found ')'"},
     {"problem_primitive_predicate.jshop", true, "problem_primitive_predicate.jshop:2:5: expected a predicate name, found symbol '!at'"},
     {"problem_task_variable.jshop", true, "problem_task_variable.jshop:3:10: expected a ground term in a problem's task list, found variable '?x'"},
-    {"problem_unknown_task.jshop", true, "problem_unknown_task.jshop:3:19: unknown task 'fly': no method has this name"},
+    {"problem_unknown_task.jshop", true, "problem_unknown_task.jshop:3:19: unknown task 'fly': no method has this name (JSHOP2 1.0.3 stops with an ArrayIndexOutOfBoundsException when its search reaches it)"},
     {"problem_without_task_list.jshop", true, "problem_without_task_list.jshop:2:17: expected the task list, found ')'"},
     {"protection_two_atoms.jshop", false, "protection_two_atoms.jshop:1:39: expected 1 atom after ':protection', found 2"},
     {"sort_by_constant.jshop", false, "sort_by_constant.jshop:1:38: expected the variable to sort by, found symbol 'x'"},
@@ -118,7 +118,7 @@ const RejectCase kCases[] = {
     {"unbound_effect_variable.jshop", false, "unbound_effect_variable.jshop:5:7: variable '?to' in the add list is bound by neither the head nor the precondition"},
     {"unbound_forall_effect_variable.jshop", false, "unbound_forall_effect_variable.jshop:5:30: variable '?y' in the add list is bound by neither the head nor the precondition"},
     {"unknown_item.jshop", false, "unknown_item.jshop:2:5: expected ':operator', ':method' or ':-', found symbol ':action'"},
-    {"unknown_task.jshop", false, "unknown_task.jshop:4:7: unknown task '!fly': no operator has this name"},
+    {"unknown_task.jshop", false, "unknown_task.jshop:4:7: unknown task '!fly': no operator has this name (JSHOP2 1.0.3 plans it as a task that always fails; --compat jshop2 plans it so)"},
     {"unterminated_comment_only.jshop", false, "unterminated_comment_only.jshop:2:1: expected '(defdomain ...)', found end of file"},
     {"unterminated_list.jshop", false, "unterminated_list.jshop:2:3: expected ')' to close this list, found end of file"},
     {"variable_as_predicate.jshop", false, "variable_as_predicate.jshop:1:36: expected a predicate or a logical connective, found variable '?p'"},

@@ -12,6 +12,7 @@ struct CheckArgs {
   std::string domain;
   std::vector<std::string> problems;
   bool notes = false;
+  std::string compat = "chop";
   CLI::App* app = nullptr;
 };
 }  // namespace
@@ -24,6 +25,7 @@ Command check_command() {
     a->app->add_option("domain", a->domain, "JSHOP2 domain file")->required();
     a->app->add_option("problems", a->problems, "JSHOP2 problem files");
     a->app->add_flag("-W,--notes", a->notes, "Also report operators and methods that no problem task reaches");
+    add_compat_option(*a->app, a->compat);
   };
   c.selected = [a] { return a->app->parsed(); };
   c.run = [a] {
@@ -32,9 +34,10 @@ Command check_command() {
     if (!load_model(model, a->domain, a->problems, sink)) return int(INPUT_ERROR);
     lang::CheckOptions opts;
     opts.notes = a->notes;
-    lang::check_model(model, sink, opts);
+    opts.jshop2 = compat_of(a->compat) == search::Compat::JSHOP2;
+    const bool valid = lang::check_model(model, sink, opts) == 0;
     print_diagnostics(sink);
-    if (sink.count(diag::Severity::ERROR) > 0) return int(INPUT_ERROR);
+    if (!valid) return int(INPUT_ERROR);
     std::fputs(lang::summary(model).c_str(), stdout);
     return int(SUCCESS);
   };

@@ -36,8 +36,10 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
 // chop differs from JSHOP2 1.0.3.
 void add_compat_option(CLI::App& app, std::string& compat);
 search::Compat compat_of(const std::string& compat);
-// With chop's semantics, a warning at each construct JSHOP2 1.0.3 plans differently.
-void warn_jshop2_differences(const lang::Model& model, diag::DiagnosticSink& sink, search::Compat compat);
+// The static checks every path runs (lang::check_model) with the semantics planned with:
+// adds the findings to the sink, prints the sink to stderr, and returns false when there
+// is an error (the caller exits with INPUT_ERROR).
+bool check_before_planning(const lang::Model& model, diag::DiagnosticSink& sink, search::Compat compat);
 
 Command check_command();
 Command plan_command();

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "lang/jshop2_differences.h"
+#include "lang/checks.h"
 #include "lang/loader.h"
 #include "logic/values.h"
 
@@ -34,15 +34,20 @@ bool load_model(lang::Model& model, const std::string& domain, const std::vector
 void add_compat_option(CLI::App& app, std::string& compat) {
   app.add_option("--compat", compat,
                  "chop: chop's semantics; jshop2: as JSHOP2 1.0.3 where chop differs (a method's top-level :unordered list "
-                 "kept ordered, forall effects applied while enumerating), to compare with old JSHOP2 plans")
+                 "kept ordered, forall effects applied while enumerating, a task that no operator or method takes planned as a "
+                 "task that always fails, with a warning, instead of rejected), to compare with old JSHOP2 plans")
       ->check(CLI::IsMember({"chop", "jshop2"}))
       ->default_str("chop");
 }
 
 search::Compat compat_of(const std::string& compat) { return compat == "jshop2" ? search::Compat::JSHOP2 : search::Compat::CHOP; }
 
-void warn_jshop2_differences(const lang::Model& model, diag::DiagnosticSink& sink, search::Compat compat) {
-  if (compat == search::Compat::CHOP) lang::report_jshop2_differences(model, sink);
+bool check_before_planning(const lang::Model& model, diag::DiagnosticSink& sink, search::Compat compat) {
+  lang::CheckOptions options;
+  options.jshop2 = compat == search::Compat::JSHOP2;
+  const bool valid = lang::check_model(model, sink, options) == 0;
+  print_diagnostics(sink);
+  return valid;
 }
 
 bool load_plugins(const std::vector<std::string>& paths, logic::FunctionTable& table) {

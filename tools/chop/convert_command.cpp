@@ -64,7 +64,8 @@ Command convert_command() {
     std::vector<std::string> problems;
     if (!a->problem.empty()) problems.push_back(a->problem);
     if (!load_model(model, a->domain, problems, sink)) return INPUT_ERROR;
-    print_diagnostics(sink);
+    // What chop rejects is not converted: the other language's reader would reject it too, or plan it otherwise.
+    if (!check_before_planning(model, sink, search::Compat::CHOP)) return INPUT_ERROR;
     const bool to_hddl = a->to == "hddl";
     if ((model.domain.language == lang::Language::HDDL) == to_hddl) {
       std::fprintf(stderr, "chop: error: '%s' is written in %s already\n", a->domain.c_str(), to_hddl ? "HDDL" : "JSHOP2");

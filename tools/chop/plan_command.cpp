@@ -176,9 +176,8 @@ Command plan_command() {
     lang::Model model;
     diag::DiagnosticSink sink;
     if (!load_model(model, a->domain, {a->problem}, sink)) return INPUT_ERROR;
-    warn_jshop2_differences(model, sink, limits.compat);
+    if (!check_before_planning(model, sink, limits.compat)) return INPUT_ERROR;
     limits = search::resolve_search_defaults(limits, model);
-    print_diagnostics(sink);
     logic::FunctionTable functions;
     if (!load_plugins(a->plugins, functions)) return USAGE_ERROR;
     search::Planner planner(model, functions);

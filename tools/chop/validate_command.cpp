@@ -188,8 +188,7 @@ Command validate_command() {
     diag::DiagnosticSink sink;
     if (!load_model(model, a->domain, {a->problem}, sink)) return INPUT_ERROR;
     search::Compat compat = compat_of(a->compat);
-    warn_jshop2_differences(model, sink, compat);
-    print_diagnostics(sink);
+    if (!check_before_planning(model, sink, compat)) return INPUT_ERROR;
     logic::FunctionTable functions;
     if (!load_plugins(a->plugins, functions)) return USAGE_ERROR;
     if (int code = 0; validate_ipc(a->plan, model, functions, a->quiet, code)) return code;
