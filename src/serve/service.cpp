@@ -122,8 +122,12 @@ std::variant<json, Reply> read_body(const Call& call, bool optional, const std::
     if (optional) return json::object();
     return error_reply(400, diagnostic_at(BODY, call.body, 0, "expected a JSON object, found an empty body"));
   }
-  if (!is_json_type(call.content_type))
-    return error_reply(415, "expected Content-Type: application/json, found '" + call.content_type.substr(0, 100) + "'");
+  if (!is_json_type(call.content_type)) {
+    // curl -d sends application/x-www-form-urlencoded unless told otherwise: say how to tell it.
+    const std::string found = call.content_type.empty() ? "no Content-Type" : "'" + call.content_type.substr(0, 100) + "'";
+    return error_reply(415, "expected Content-Type: application/json, found " + found +
+                                "; send the JSON body with the header 'Content-Type: application/json' (curl: -H 'Content-Type: application/json')");
+  }
   json j;
   try {
     j = json::parse(call.body);

@@ -173,10 +173,17 @@ class Refusals(ServeCase):
         ("POST", "/requests", b'["(open_tv tv)"]', "application/json", 400, "expected a JSON object, found array"),
         ("POST", "/requests", b'{"tsak": "(open_tv tv)"}', "application/json", 400, "unknown field 'tsak'"),
         ("POST", "/requests", b'{"task": 3}', "application/json", 400, 'expected a field "task"'),
-        ("POST", "/requests", b'{"task": "(fly_away me)"}', "application/json", 422, "request:1:2: error: expected a task of domain"),
+        ("POST", "/requests", b'{"task": "(fly_away me)"}', "application/json", 422, "request:1:1: error: unknown task 'fly_away': no method has this name"),
         ("POST", "/requests", b'{"task": "(open_tv)"}', "application/json", 422, "request:1:"),
         ("POST", "/requests", b'{"task": "(open_tv ?x)"}', "application/json", 422, "request:1:10: error: expected a constant"),
-        ("POST", "/requests", b'{"task": "(open_tv tv)"}', "text/plain", 415, "expected Content-Type: application/json"),
+        ("POST", "/requests", b'{"task": "(open_tv tv)"}', "text/plain", 415,
+         "error: expected Content-Type: application/json, found 'text/plain'; send the JSON body with the header "
+         "'Content-Type: application/json' (curl: -H 'Content-Type: application/json')"),
+        # What `curl -d '{...}'` sends without -H.
+        ("POST", "/requests", b'{"task": "(open_tv tv)"}', "application/x-www-form-urlencoded", 415,
+         "found 'application/x-www-form-urlencoded'; send the JSON body with the header 'Content-Type: application/json' "
+         "(curl: -H 'Content-Type: application/json')"),
+        ("POST", "/world", b'{"add": []}', None, 415, "found no Content-Type; send the JSON body with the header"),
         ("POST", "/requests", b'{"task": "(open_tv tv)", "within": -1}', "application/json", 400,
          'request body:1:26: error: expected "within" to be a number of seconds, 0 or more, found -1'),
         ("POST", "/requests", b'{"task": "(open_tv tv)", "within": "soon"}', "application/json", 400, 'found "soon"'),
