@@ -37,3 +37,12 @@ if(CHOP_CURL)
   add_test(NAME serve.home_live COMMAND ${PROJECT_SOURCE_DIR}/examples/home-live/run.sh $<TARGET_FILE:chop_tool>)
   set_tests_properties(serve.home_live PROPERTIES TIMEOUT 300)
 endif()
+
+# Durability proved: chop serve under an LD_PRELOAD shim that logs the journal's writes,
+# flushes and the replies (journal_shim.cpp), and each SIGKILL made a power cut that drops
+# or tears what no flush covered (docs/serve.md). bench/power_cut_soak.sh runs 500 and more.
+add_library(chop_journal_shim MODULE journal_shim.cpp)
+target_link_libraries(chop_journal_shim PRIVATE chop_warnings ${CMAKE_DL_LIBS})
+add_test(NAME serve.power_cut COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/power_cut_test.py)
+set_tests_properties(serve.power_cut PROPERTIES
+  ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_JOURNAL_SHIM=$<TARGET_FILE:chop_journal_shim>" SKIP_RETURN_CODE 77 TIMEOUT 600)
