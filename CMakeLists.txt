@@ -71,6 +71,9 @@ if(CHOP_FUZZ)
 endif()
 if(CHOP_BUILD_ROS)
   add_subdirectory(ros)
+elseif(CHOP_BUILD_TESTS AND NOT chop_ros_found AND NOT CHOP_SANITIZE)
+  # Not silently absent: skipped, and a failure under CI=true (tests/support/skip.sh).
+  chop_add_skip_test(ros.rostest "Debian's ROS 1 packages (catkin, actionlib, rostest) are not installed")
 endif()
 
 # The Python module (python/, docs/python.md), when pybind11 and Python's headers are
@@ -94,6 +97,8 @@ if(NOT chop_python_default AND NOT CHOP_SANITIZE AND CHOP_BUILD_TESTS AND "$ENV{
 endif()
 if(CHOP_BUILD_PYTHON)
   add_subdirectory(python)
+elseif(CHOP_BUILD_TESTS AND NOT chop_python_default AND NOT CHOP_SANITIZE)
+  chop_add_skip_test(python.pytest "the Python module cannot be built (pybind11-dev and python3-dev are needed)")
 endif()
 
 include(cmake/install.cmake)

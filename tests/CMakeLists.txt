@@ -5,8 +5,17 @@ include(GoogleTest)
 
 # The JSHOP2 examples live outside the project (their license is unknown); tests that
 # read them look here and report themselves skipped when it is absent. Every skip goes
-# through CHOP_SKIP() (support/skip.h), which fails instead when CI=true.
+# through the helper of its language, which fails instead when CI=true: CHOP_SKIP()
+# (support/skip.h), skip() (support/skip.py, skip.js) and support/skip.sh;
+# skip_lint_test.py fails when a test skips another way.
 set(CHOP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared JSHOP2 examples")
+
+# A test whose prerequisite this build lacks: registered anyway, it reports itself skipped
+# through support/skip.sh, which fails instead under CI=true (where nothing may be missing).
+function(chop_add_skip_test name why)
+  add_test(NAME ${name} COMMAND sh ${PROJECT_SOURCE_DIR}/tests/support/skip.sh "${why}")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
 
 function(chop_add_test name)
   add_executable(${name} ${ARGN})
@@ -25,6 +34,15 @@ endfunction()
 add_library(chop_test_plugin MODULE plugins/jshop2_examples.cpp)
 target_include_directories(chop_test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/include)
 set_target_properties(chop_test_plugin PROPERTIES PREFIX "" OUTPUT_NAME jshop2_examples LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins)
+
+# Every skip goes through its language's helper (support/skip_lint_test.py).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tests.skip_lint COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/skip_lint_test.py)
+  set_tests_properties(tests.skip_lint PROPERTIES ENVIRONMENT "CHOP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  chop_add_skip_test(tests.skip_lint "python3 is needed for the skip lint")
+endif()
 
 foreach(area sexpr lang hddl search priority optimize io exec tool soak serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

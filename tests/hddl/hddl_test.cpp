@@ -18,6 +18,7 @@
 #include "logic/functions.h"
 #include "search/decomposition_check.h"
 #include "search/planner.h"
+#include "support/skip.h"
 
 namespace chop {
 namespace {
@@ -199,13 +200,13 @@ void expect_same_first_plan(const fs::path& hddl_dir, const fs::path& jshop_doma
 }
 
 TEST(HddlPlans, BasicPlansLikeTheJshop2Example) {
-  if (!shared_present()) GTEST_SKIP() << "shared JSHOP2 examples absent";
+  if (!shared_present()) CHOP_SKIP() << "shared JSHOP2 examples absent";
   const fs::path j = kShared / "conformance/jshop2/basic";
   expect_same_first_plan(kSource / "examples/hddl/basic", j / "domain.jshop", j / "problem.jshop");
 }
 
 TEST(HddlPlans, ForallPlansLikeTheJshop2Example) {
-  if (!shared_present()) GTEST_SKIP() << "shared JSHOP2 examples absent";
+  if (!shared_present()) CHOP_SKIP() << "shared JSHOP2 examples absent";
   const fs::path j = kShared / "conformance/jshop2/forall";
   expect_same_first_plan(kSource / "examples/hddl/forall", j / "domain.jshop", j / "problem.jshop");
 }
@@ -551,12 +552,12 @@ void expect_converted_to_hddl_plans_the_same(const std::string& example) {
 }
 
 TEST(HddlTool, Jshop2BasicConvertsToHddlThatPlansTheSame) {
-  if (!shared_present()) GTEST_SKIP() << "shared JSHOP2 examples absent";
+  if (!shared_present()) CHOP_SKIP() << "shared JSHOP2 examples absent";
   expect_converted_to_hddl_plans_the_same("basic");
 }
 
 TEST(HddlTool, Jshop2ForallConvertsToHddlThatPlansTheSame) {
-  if (!shared_present()) GTEST_SKIP() << "shared JSHOP2 examples absent";
+  if (!shared_present()) CHOP_SKIP() << "shared JSHOP2 examples absent";
   expect_converted_to_hddl_plans_the_same("forall");
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "chop/chop.h"
+#include "support/skip.h"
 #include "test_support.h"
 
 namespace chop::test {
@@ -232,7 +233,7 @@ TEST(Jshop2CompatTool, PlanWarnsOncePerConstructAndCompatPlansAsJshop2) {
 TEST(Jshop2CompatTool, SharedForallExampleHasNoWarning) {
   // Its forall deletes (at ?z ?x) while reading package and in: nothing to skip.
   fs::path dir = fs::path(CHOP_SHARED_DIR) / "conformance" / "jshop2" / "forall";
-  if (!fs::exists(dir)) GTEST_SKIP() << "shared examples not found at " << dir;
+  if (!fs::exists(dir)) CHOP_SKIP() << "shared examples not found at " << dir;
   RunResult r = run_chop({"check", (dir / "domain.jshop").string(), (dir / "problem.jshop").string()}, "compat-shared-forall");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count(r.err, "JSHOP2 1.0.3 plans this differently"), 0u) << r.err;
@@ -241,7 +242,7 @@ TEST(Jshop2CompatTool, SharedForallExampleHasNoWarning) {
 TEST(Jshop2CompatTool, SharedFreecellWarnsAtItsFourForallsAndCompatPrintsJshop2sPlan) {
   // freecell's forall delete lists delete 'forbidden' atoms while reading 'forbidden'.
   fs::path dir = fs::path(CHOP_SHARED_DIR) / "conformance" / "jshop2" / "freecell";
-  if (!fs::exists(dir)) GTEST_SKIP() << "shared examples not found at " << dir;
+  if (!fs::exists(dir)) CHOP_SKIP() << "shared examples not found at " << dir;
   std::vector<std::string> args{"plan", (dir / "domain.jshop").string(), (dir / "problem.jshop").string(), "--plugin", CHOP_TEST_PLUGIN};
   RunResult r = run_chop(args, "compat-freecell");
   EXPECT_EQ(r.exit_code, 0) << r.err;

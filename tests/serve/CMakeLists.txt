@@ -5,7 +5,7 @@
 # python3-jsonschema; the page test uses node with puppeteer-core.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
-  message(WARNING "python3 not found: the chop serve tests are not registered")
+  chop_add_skip_test(serve.api "python3 is needed for the chop serve tests")
   return()
 endif()
 set(CHOP_SERVE_TEST_ENV "CHOP_TOOL=$<TARGET_FILE:chop_tool>;CHOP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -27,8 +27,7 @@ if(CHOP_NPM AND CHOP_NODE)
     # Alone: Chromium beside the ROS tests' roscore on two cores made its waits time out.
     RUN_SERIAL TRUE)
 else()
-  add_test(NAME serve.page COMMAND sh -c "echo 'skipped: node and npm are needed'; test \"$CI\" != true && exit 77")
-  set_tests_properties(serve.page PROPERTIES SKIP_RETURN_CODE 77)
+  chop_add_skip_test(serve.page "node and npm are needed for the live page test")
 endif()
 
 # examples/home-live end to end: the server, the worker, curl; the schedule equals chop run --journal.
@@ -36,6 +35,8 @@ find_program(CHOP_CURL curl)
 if(CHOP_CURL)
   add_test(NAME serve.home_live COMMAND ${PROJECT_SOURCE_DIR}/examples/home-live/run.sh $<TARGET_FILE:chop_tool>)
   set_tests_properties(serve.home_live PROPERTIES TIMEOUT 300)
+else()
+  chop_add_skip_test(serve.home_live "curl is needed for the home-live example")
 endif()
 
 # Durability proved: chop serve under an LD_PRELOAD shim that logs the journal's writes,

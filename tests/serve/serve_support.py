@@ -160,8 +160,9 @@ class Contract:
 def skip(why):
     """A missing prerequisite: skipped (CTest's code 77), but a failure under CI=true."""
     import sys
-    print("skipped: " + why)
-    sys.exit(1 if os.environ.get("CI") == "true" else 77)
+    sys.path.insert(0, os.path.join(SOURCE, "tests", "support"))
+    from skip import skip as skip_through_the_helper
+    skip_through_the_helper(why)
 
 
 def report(failures):

@@ -9,6 +9,7 @@ const os = require("node:os");
 const path = require("node:path");
 const readline = require("node:readline");
 const puppeteer = require("puppeteer-core");
+const { skip } = require("../../support/skip.js");
 
 const source = process.env.CHOP_SOURCE_DIR || path.join(__dirname, "..", "..", "..");
 const tool = process.env.CHOP_TOOL || path.join(source, "build", "release", "chop");
@@ -35,10 +36,7 @@ function startServer(dir) {
 const sleep = ms => new Promise(r => setTimeout(r, ms));
 
 async function main() {
-  if (!fs.existsSync(chromium)) {
-    console.log("skipped: no Chromium at " + chromium);
-    process.exit(process.env.CI === "true" ? 1 : 77);
-  }
+  if (!fs.existsSync(chromium)) skip("no Chromium at " + chromium);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "chop-page-"));
   const server = await startServer(dir);
   const api = async (method, route, body) => {
