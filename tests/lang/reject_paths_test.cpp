@@ -1,0 +1,296 @@
+// The reject corpus (tests/lang/reject, tests/hddl/reject) through every path that reads
+// a domain: each subcommand of the chop binary (check, plan, validate, run with events,
+// run with a journal, serve, convert), and the C++ API's Session, Executive and
+// Simulation. Each must stop with the same positioned diagnostic, `file:line:col:
+// message`, that the library's own reading and static checks give (lang/checks.h),
+// and the binary with exit code 20. The Python module is run over the same corpus by
+// python/tests/test_reject_paths.py. test_reject.cpp and hddl_test.cpp pin the messages.
+//
+// A domain file of the corpus is given with a problem that requests every task its
+// methods define (written here), so that every method is reached and the problem does
+// not change what is reported first; a problem file of the corpus with its base domain.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "chop/chop.h"
+#include "chop/executive.h"
+#include "diag/diagnostic.h"
+#include "lang/checks.h"
+#include "lang/loader.h"
+
+extern char** environ;
+
+namespace chop {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSource = CHOP_SOURCE_DIR;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::path(CHOP_BINARY_DIR) / "test-scratch" / ("reject-paths-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    write_text(d / "none.priorities", "(defpriorities none (:category any 1))\n");
+    write_text(d / "none.events", "(defevents none any)\n");
+    write_text(d / "empty.plan", "");
+    return d;
+  }();
+  return dir;
+}
+
+struct Input {
+  std::string name;    // the corpus file, "lang/arity_mismatch.jshop"
+  fs::path domain, problem;
+  bool hddl = false;
+};
+
+void PrintTo(const Input& in, std::ostream* os) { *os << in.name; }
+
+// "file:line:col: message" of a library diagnostic.
+std::string positioned(const diag::Diagnostic& d) { return d.pos.to_string() + ": " + d.message; }
+std::string positioned(const Diagnostic& d) {
+  return d.file + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
+}
+
+// The first error the library's reading and static checks give, or "".
+std::string reference(const fs::path& domain, const std::optional<fs::path>& problem) {
+  lang::Model model;
+  diag::DiagnosticSink sink;
+  try {
+    lang::load_domain_file(model, domain.string(), sink);
+    if (problem) lang::load_problem_file(model, problem->string(), sink);
+  } catch (const diag::InputError& e) {
+    return positioned(e.diagnostic());
+  }
+  lang::check_model(model, sink);
+  for (const auto& d : sink.items())
+    if (d.severity == diag::Severity::ERROR) return positioned(d);
+  return "";
+}
+
+// A problem requesting every task the domain's methods define, with made-up constants.
+// For a domain that cannot be read, any problem: it is never read.
+fs::path reaching_problem(const fs::path& domain, bool hddl) {
+  const fs::path out = scratch() / (domain.stem().string() + (hddl ? ".problem.hddl" : ".problem.jshop"));
+  if (hddl) {
+    write_text(out, "(define (problem p) (:domain any) (:htn :ordered-subtasks (and)) (:init))\n");
+    return out;
+  }
+  lang::Model model;
+  diag::DiagnosticSink sink;
+  std::string tasks;
+  try {
+    lang::load_domain_file(model, domain.string(), sink);
+    for (const auto& m : model.domain.methods) {
+      std::string task = "(" + model.name(m.name);
+      for (uint32_t i = 0; i < m.arity; ++i) task += " c" + std::to_string(i);
+      tasks += task + ") ";
+    }
+  } catch (const diag::InputError&) {
+  }
+  write_text(out, "(defproblem reach " + (model.domain.name.empty() ? std::string("any") : model.domain.name) + " () (" + tasks + "))\n");
+  return out;
+}
+
+std::vector<Input> corpus() {
+  std::vector<Input> out;
+  const fs::path jshop = kSource / "tests/lang/reject", hddl = kSource / "tests/hddl/reject";
+  const fs::path jshop_base = kSource / "tests/lang/accept/base_domain.jshop", hddl_base = hddl / "base_domain.hddl";
+  for (const auto& e : fs::directory_iterator(jshop)) {
+    if (e.path().extension() != ".jshop") continue;
+    const std::string file = e.path().filename().string();
+    Input in{"lang/" + file, e.path(), {}, false};
+    if (file.rfind("problem_", 0) == 0) {
+      in.domain = jshop_base;
+      in.problem = e.path();
+    }
+    out.push_back(in);
+  }
+  for (const auto& e : fs::directory_iterator(hddl)) {
+    const std::string file = e.path().filename().string();
+    if (e.path().extension() != ".hddl" || file == "base_domain.hddl") continue;
+    Input in{"hddl/" + file, e.path(), {}, true};
+    if (file.rfind("p_", 0) == 0) {
+      in.domain = hddl_base;
+      in.problem = e.path();
+    }
+    out.push_back(in);
+  }
+  std::sort(out.begin(), out.end(), [](const Input& a, const Input& b) { return a.name < b.name; });
+  return out;
+}
+
+struct Exit {
+  int exit_code = -1;  // -1: killed after the timeout, or a signal
+  std::string err;
+};
+
+// The binary with `args`, stdout dropped, stderr kept; started now, waited for by wait().
+class Process {
+public:
+  Process(const std::vector<std::string>& args, const fs::path& err_file) : err_file_(err_file) {
+    std::vector<std::string> argv_s{CHOP_TOOL};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (posix_spawn(&pid_, CHOP_TOOL, &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+
+  Exit wait(std::chrono::seconds timeout) {
+    Exit r;
+    if (pid_ < 0) return r;
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (waitpid(pid_, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > end) {
+        kill(pid_, SIGKILL);  // a server that did not refuse its input listens on
+        waitpid(pid_, &status, 0);
+        r.err = read_text(err_file_);
+        return r;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.err = read_text(err_file_);
+    return r;
+  }
+
+private:
+  pid_t pid_ = -1;
+  fs::path err_file_;
+};
+
+// The first "X: error: M" line of a run's stderr, as "X: M".
+std::string first_error(const std::string& err) {
+  static const std::regex line("^(.*): error: (.*)$");
+  std::istringstream in(err);
+  for (std::string l; std::getline(in, l);) {
+    std::smatch m;
+    if (std::regex_match(l, m, line)) return m[1].str() + ": " + m[2].str();
+  }
+  return "";
+}
+
+template <class F>
+std::string api_error(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return positioned(e.diagnostic());
+  } catch (const std::exception& e) {
+    return std::string("unexpected exception: ") + e.what();
+  }
+  return "";
+}
+
+class RejectPaths : public testing::TestWithParam<Input> {};
+
+TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
+  const Input& in = GetParam();
+  const fs::path problem = in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem;
+  const std::string expected = reference(in.domain, problem);
+  ASSERT_TRUE(std::regex_search(expected, std::regex(":[0-9]+:[0-9]+: "))) << "not rejected with a position: '" << expected << "'";
+  if (in.problem.empty()) {
+    EXPECT_EQ(reference(in.domain, std::nullopt), expected) << "the problem written here changes the first error";
+  }
+
+  const std::string d = in.domain.string(), p = problem.string(), dir = scratch().string(), tag = in.name.substr(in.name.find('/') + 1);
+  const std::string priorities = dir + "/none.priorities";
+  const std::map<std::string, std::vector<std::string>> commands = {
+      {"check", {"check", d, p}},
+      {"plan", {"plan", d, p}},
+      {"validate", {"validate", d, p, dir + "/empty.plan"}},
+      {"run --events", {"run", d, p, "--priorities", priorities, "--events", dir + "/none.events"}},
+      {"run --journal", {"run", d, p, "--priorities", priorities, "--journal", dir + "/" + tag + ".no-journal"}},
+      {"serve", {"serve", d, p, "--priorities", priorities, "--port", "0", "--token-file", dir + "/" + tag + ".token"}},
+      {"convert", {"convert", "--to", in.hddl ? "jshop2" : "hddl", d, p}},
+  };
+  // All at once: most of each one's time is starting up.
+  std::vector<std::pair<std::string, Process>> running;
+  for (const auto& [path, args] : commands) running.emplace_back(path, Process(args, scratch() / (tag + "." + std::to_string(running.size()) + ".err")));
+  std::map<std::string, std::string> got;
+  for (auto& [path, process] : running) {
+    Exit r = process.wait(std::chrono::seconds(60));
+    EXPECT_EQ(r.exit_code, 20) << "chop " << path << " on " << in.name << ":\n" << r.err;
+    got["chop " + path] = first_error(r.err);
+  }
+
+  got["Session"] = api_error([&] {
+    Session s;
+    s.load_domain_file(d);
+    s.load_problem_file(p);
+    s.plan();
+  });
+  got["Executive"] = api_error([&] {
+    Executive ex;
+    ex.load_domain_file(d);
+    ex.load_problem_file(p);
+    ex.load_priorities_file(priorities);
+    ex.start();
+  });
+  got["Simulation"] = api_error([&] {
+    Simulation sim;
+    sim.load_domain_file(d);
+    sim.load_problem_file(p);
+    sim.load_priorities_file(priorities);
+    sim.load_events_file(dir + "/none.events");
+    sim.run(ExecutiveOptions{});
+  });
+  std::string row = in.name + ":";
+  for (const auto& [path, message] : got) {
+    EXPECT_EQ(message, expected) << path << " on " << in.name;
+    row += " " + path + "=" + (message == expected ? "same" : "DIFFERENT");
+  }
+  std::cout << row << "\n";
+}
+
+std::string case_name(const testing::TestParamInfo<Input>& info) {
+  std::string n = info.param.name;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, RejectPaths, testing::ValuesIn(corpus()), case_name);
+
+TEST(RejectPathsCorpus, HoldsBothCorpora) {
+  std::size_t jshop = 0, hddl = 0;
+  for (const Input& in : corpus()) (in.hddl ? hddl : jshop) += 1;
+  EXPECT_GE(jshop, 70u);
+  EXPECT_GE(hddl, 45u);
+}
+
+}  // namespace
+}  // namespace chop
