@@ -36,7 +36,7 @@ paths:
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/NotJson"}
         "422": {$ref: "#/components/responses/Error"}
     get:
       summary: >
@@ -99,7 +99,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/NotJson"}
         "422": {$ref: "#/components/responses/Error"}
   /world:
     post:
@@ -114,7 +114,7 @@ paths:
         "200": {description: accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Accepted"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/NotJson"}
         "422": {$ref: "#/components/responses/Error"}
   /plan:
     get:
@@ -164,6 +164,14 @@ components:
   responses:
     Error:
       description: refused; nothing changed
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    NotJson:
+      description: >
+        refused, nothing changed: the body was not sent as application/json (curl -d alone sends
+        application/x-www-form-urlencoded). The message says so and how to send it:
+        "expected Content-Type: application/json, found 'application/x-www-form-urlencoded'; send
+        the JSON body with the header 'Content-Type: application/json' (curl: -H 'Content-Type:
+        application/json')"
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Retired:
       description: >

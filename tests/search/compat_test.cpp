@@ -275,5 +275,100 @@ TEST(Jshop2CompatApi, PlanOptionsCompatAndWarnings) {
   EXPECT_EQ(j.plans[0].actions, (std::vector<std::string>{"(!fetch cup)", "(!fetch plate)"}));
 }
 
+// A task no operator or method takes, section 3 of docs/jshop2-compat.md: (!a) called
+// with no argument, and (fly) requested, a task the domain names but does not define.
+// JSHOP2 1.0.3 plans both as tasks nothing can do; chop rejects them, --compat jshop2
+// plans them as JSHOP2 does.
+const char* kArityDomain = R"((defdomain arity (
+  (:operator (!a ?x) () () ())
+  (:method (t) () ((!a)))))
+)";
+const char* kFlyDomain = R"((defdomain arity (
+  (:operator (!a ?x) () () ((flown)))
+  (:method (u) () ((fly)))))
+)";
+const char* kArityProblem = "(defproblem arity-problem arity () ((t)))\n";
+const char* kFlyProblem = "(defproblem fly-problem arity () ((fly)))\n";
+const char* kUnnamedProblem = "(defproblem swim-problem arity () ((swim)))\n";
+const char* kArityError =
+    "domain.jshop:3:20: error: expected 1 argument for task '!a', found 0 (JSHOP2 1.0.3 plans it as a task that always fails; "
+    "--compat jshop2 plans it so)\n"
+    "    (:method (t) () ((!a)))))\n"
+    "                     ^\n"
+    "  in branch 1\n"
+    "  in method 1 of task 't'\n";
+const char* kArityWarning =
+    "domain.jshop:3:20: warning: expected 1 argument for task '!a', found 0; planned as JSHOP2 1.0.3 plans it, as a task that "
+    "always fails (--compat jshop2)\n"
+    "    (:method (t) () ((!a)))))\n"
+    "                     ^\n"
+    "  in branch 1\n"
+    "  in method 1 of task 't'\n";
+const char* kNoPlans = "\n0 plan(s) were found:\n\n\n";
+
+TEST(Jshop2CompatTool, ATaskNothingTakesIsRejectedAndUnderCompatPlannedAsJshop2Plans) {
+  Written w = write_files("compat-arity", kArityDomain, kArityProblem);
+  for (const char* command : {"check", "plan"}) {
+    RunResult r = run_chop({command, w.domain.string(), w.problem.string()}, std::string("compat-arity-") + command);
+    EXPECT_EQ(r.exit_code, 20) << command << ": " << r.err;
+    EXPECT_EQ(r.out, "") << command;
+    EXPECT_EQ(r.err, with_dir(kArityError, w.domain)) << command;
+  }
+  // JSHOP2 1.0.3's output, byte for byte on stdout; the warning on stderr.
+  RunResult j = run_chop({"plan", w.domain.string(), w.problem.string(), "--compat", "jshop2"}, "compat-arity-jshop2");
+  EXPECT_EQ(j.exit_code, 1) << j.err;
+  EXPECT_EQ(j.out, kNoPlans);
+  EXPECT_EQ(j.err, with_dir(kArityWarning, w.domain));
+  RunResult c = run_chop({"check", w.domain.string(), w.problem.string(), "--compat", "jshop2"}, "compat-arity-check-jshop2");
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(c.err, with_dir(kArityWarning, w.domain));
+}
+
+TEST(Jshop2CompatTool, AProblemTaskTheDomainNamesButDoesNotDefineIsPlannedUnderCompat) {
+  Written w = write_files("compat-fly", kFlyDomain, kFlyProblem);
+  RunResult r = run_chop({"plan", w.domain.string(), w.problem.string()}, "compat-fly-chop");
+  EXPECT_EQ(r.exit_code, 20) << r.err;
+  EXPECT_NE(r.err.find("problem.jshop:1:35: error: unknown task 'fly': no method has this name (JSHOP2 1.0.3 plans it as a task that "
+                       "always fails; --compat jshop2 plans it so)"),
+            std::string::npos)
+      << r.err;
+  RunResult j = run_chop({"plan", w.domain.string(), w.problem.string(), "--compat", "jshop2"}, "compat-fly-jshop2");
+  EXPECT_EQ(j.exit_code, 1) << j.err;
+  EXPECT_EQ(j.out, kNoPlans);
+  EXPECT_NE(j.err.find("warning: unknown task 'fly': no method has this name; planned as JSHOP2 1.0.3 plans it"), std::string::npos) << j.err;
+}
+
+TEST(Jshop2CompatTool, AProblemTaskTheDomainNeverNamesIsRejectedEitherWay) {
+  Written w = write_files("compat-swim", kFlyDomain, kUnnamedProblem);
+  for (const char* compat : {"chop", "jshop2"}) {
+    RunResult r = run_chop({"plan", w.domain.string(), w.problem.string(), "--compat", compat}, std::string("compat-swim-") + compat);
+    EXPECT_EQ(r.exit_code, 20) << compat << ": " << r.err;
+    EXPECT_EQ(r.out, "") << compat;
+    EXPECT_NE(r.err.find("problem.jshop:1:36: error: unknown task 'swim': no method has this name (JSHOP2 1.0.3 stops with an "
+                         "ArrayIndexOutOfBoundsException when its search reaches it)"),
+              std::string::npos)
+        << compat << ": " << r.err;
+  }
+}
+
+TEST(Jshop2CompatApi, ATaskNothingTakesThrowsUnlessPlannedAsJshop2) {
+  Session s;
+  s.load_domain_text("domain.jshop", kArityDomain);
+  s.load_problem_text("problem.jshop", kArityProblem);
+  try {
+    s.plan();
+    ADD_FAILURE() << "planned";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.diagnostic().rendered, kArityError);
+    EXPECT_EQ(e.diagnostic().line, 3u);
+    EXPECT_EQ(e.diagnostic().column, 20u);
+  }
+  PlanOptions o;
+  o.compat = Compat::JSHOP2;
+  PlanResult j = s.plan(o);
+  EXPECT_TRUE(j.plans.empty());
+  EXPECT_EQ(j.status, Status::COMPLETE);
+}
+
 }  // namespace
 }  // namespace chop::test
