@@ -285,6 +285,31 @@ std::string case_name(const testing::TestParamInfo<Input>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Corpus, RejectPaths, testing::ValuesIn(corpus()), case_name);
 
+// A warning of the checks (an unknown subtask in a method of a task that another
+// method can do) goes to Session::warnings() and to stderr; stdout keeps JSHOP2's text alone.
+TEST(StaticCheckWarnings, GoToWarningsAndStderrNeverStdout) {
+  const std::string domain =
+      "(defdomain w ((:operator (!go) () () ((gone)))\n"
+      "  (:method (trip) () ((!fly))) (:method (trip) () ((!go)))))\n";
+  const fs::path d = scratch() / "warned.jshop", p = scratch() / "warned-problem.jshop";
+  write_text(d, domain);
+  write_text(p, "(defproblem wp w () ((trip)))\n");
+  const std::string warning = d.string() + ":2:23: warning: unknown task '!fly': no operator has this name, so this branch always fails";
+  Session s;
+  s.load_domain_file(d.string());
+  s.load_problem_file(p.string());
+  std::vector<Diagnostic> warnings = s.warnings();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rendered.substr(0, warnings[0].rendered.find('\n')), warning);
+  EXPECT_EQ(s.plan().plans.size(), 1u);
+
+  const fs::path out = scratch() / "warned.out", err = scratch() / "warned.err";
+  const std::string cmd = std::string(CHOP_TOOL) + " plan " + d.string() + " " + p.string() + " >" + out.string() + " 2>" + err.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(read_text(out), "\n1 plan(s) were found:\n\nPlan #1:\nPlan cost: 1.0\n\n(!go)\n--------------------\n\n\n");
+  EXPECT_EQ(read_text(err).substr(0, read_text(err).find('\n')), warning);
+}
+
 TEST(RejectPathsCorpus, HoldsBothCorpora) {
   std::size_t jshop = 0, hddl = 0;
   for (const Input& in : corpus()) (in.hddl ? hddl : jshop) += 1;

@@ -45,5 +45,12 @@ endif()
 add_library(chop_journal_shim MODULE journal_shim.cpp)
 target_link_libraries(chop_journal_shim PRIVATE chop_warnings ${CMAKE_DL_LIBS})
 add_test(NAME serve.power_cut COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/power_cut_test.py)
+# 40 cuts; 20 with the sanitizers, whose server starts several times slower.
+if(CHOP_SANITIZE)
+  set(chop_power_cuts 20)
+else()
+  set(chop_power_cuts 40)
+endif()
 set_tests_properties(serve.power_cut PROPERTIES
-  ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_JOURNAL_SHIM=$<TARGET_FILE:chop_journal_shim>" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_JOURNAL_SHIM=$<TARGET_FILE:chop_journal_shim>;CHOP_POWER_CUTS=${chop_power_cuts}"
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
