@@ -214,6 +214,8 @@ private:
         emit(Severity::WARNING, t->pos, fault.message + " (no problem task reaches this use)", ctx);
       } else if (fault.kind == TaskUseFault::Kind::UNKNOWN && !in_problem && alternatives) {
         emit(Severity::WARNING, t->pos, fault.message + ", so this branch always fails", ctx);
+      } else if (d_.language != Language::JSHOP2) {
+        emit(Severity::ERROR, t->pos, fault.message, ctx);  // no JSHOP2 behaviour to keep
       } else if (in_problem && !mentioned_.count(t->name) && fault.kind == TaskUseFault::Kind::UNKNOWN) {
         emit(Severity::ERROR, t->pos, fault.message + " (JSHOP2 1.0.3 stops with an ArrayIndexOutOfBoundsException when its search reaches it)", ctx);
       } else if (options_.jshop2) {
