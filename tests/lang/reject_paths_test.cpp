@@ -17,12 +17,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -194,13 +194,23 @@ private:
 
 // The first "X: error: M" line of a run's stderr, as "X: M".
 std::string first_error(const std::string& err) {
-  static const std::regex line("^(.*): error: (.*)$");
+  static const std::string marker = ": error: ";
   std::istringstream in(err);
-  for (std::string l; std::getline(in, l);) {
-    std::smatch m;
-    if (std::regex_match(l, m, line)) return m[1].str() + ": " + m[2].str();
-  }
+  for (std::string l; std::getline(in, l);)
+    if (std::size_t at = l.find(marker); at != std::string::npos) return l.substr(0, at) + ": " + l.substr(at + marker.size());
   return "";
+}
+
+// Holds ":LINE:COL: " somewhere: a positioned message.
+bool positioned_text(const std::string& s) {
+  for (std::size_t at = s.find(':'); at != std::string::npos; at = s.find(':', at + 1)) {
+    std::size_t i = at + 1, line_digits = 0, col_digits = 0;
+    for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) ++line_digits;
+    if (line_digits == 0 || i >= s.size() || s[i] != ':') continue;
+    for (++i; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) ++col_digits;
+    if (col_digits > 0 && s.compare(i, 2, ": ") == 0) return true;
+  }
+  return false;
 }
 
 template <class F>
@@ -221,7 +231,7 @@ TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
   const Input& in = GetParam();
   const fs::path problem = in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem;
   const std::string expected = reference(in.domain, problem);
-  ASSERT_TRUE(std::regex_search(expected, std::regex(":[0-9]+:[0-9]+: "))) << "not rejected with a position: '" << expected << "'";
+  ASSERT_TRUE(positioned_text(expected)) << "not rejected with a position: '" << expected << "'";
   if (in.problem.empty()) {
     EXPECT_EQ(reference(in.domain, std::nullopt), expected) << "the problem written here changes the first error";
   }
