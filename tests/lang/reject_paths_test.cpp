@@ -77,20 +77,25 @@ std::string positioned(const Diagnostic& d) {
   return d.file + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
 }
 
-// The first error the library's reading and static checks give, or "".
-std::string reference(const fs::path& domain, const std::optional<fs::path>& problem) {
+struct Reference {
+  std::string error;           // the first error, positioned; "" when none
+  bool from_checks = false;    // found by the static checks, the files read fine
+};
+
+// The first error the library's reading and static checks give.
+Reference reference(const fs::path& domain, const std::optional<fs::path>& problem) {
   lang::Model model;
   diag::DiagnosticSink sink;
   try {
     lang::load_domain_file(model, domain.string(), sink);
     if (problem) lang::load_problem_file(model, problem->string(), sink);
   } catch (const diag::InputError& e) {
-    return positioned(e.diagnostic());
+    return {positioned(e.diagnostic()), false};
   }
   lang::check_model(model, sink);
   for (const auto& d : sink.items())
-    if (d.severity == diag::Severity::ERROR) return positioned(d);
-  return "";
+    if (d.severity == diag::Severity::ERROR) return {positioned(d), true};
+  return {};
 }
 
 // A problem requesting every task the domain's methods define, with made-up constants.
@@ -116,6 +121,15 @@ fs::path reaching_problem(const fs::path& domain, bool hddl) {
   write_text(out, "(defproblem reach " + (model.domain.name.empty() ? std::string("any") : model.domain.name) + " () (" + tasks + "))\n");
   return out;
 }
+
+// The sanitizer build starts the binary several times slower: there the subcommands run
+// on the files the static checks reject and on the first file of each kind of reading
+// error; the C++ API on every file. The optimised build runs everything on every file.
+#ifdef CHOP_SANITIZED_BUILD
+constexpr bool kEveryFileThroughTheBinary = false;
+#else
+constexpr bool kEveryFileThroughTheBinary = true;
+#endif
 
 std::vector<Input> corpus() {
   std::vector<Input> out;
@@ -225,16 +239,25 @@ std::string api_error(F&& f) {
   return "";
 }
 
+// The first file, by name, of its language and kind (domain or problem).
+bool first_of_its_kind(const Input& in) {
+  for (const Input& other : corpus())
+    if (other.hddl == in.hddl && other.problem.empty() == in.problem.empty()) return other.name == in.name;
+  return false;
+}
+
 class RejectPaths : public testing::TestWithParam<Input> {};
 
 TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
   const Input& in = GetParam();
   const fs::path problem = in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem;
-  const std::string expected = reference(in.domain, problem);
+  const Reference ref = reference(in.domain, problem);
+  const std::string& expected = ref.error;
   ASSERT_TRUE(positioned_text(expected)) << "not rejected with a position: '" << expected << "'";
   if (in.problem.empty()) {
-    EXPECT_EQ(reference(in.domain, std::nullopt), expected) << "the problem written here changes the first error";
+    EXPECT_EQ(reference(in.domain, std::nullopt).error, expected) << "the problem written here changes the first error";
   }
+  const bool through_the_binary = kEveryFileThroughTheBinary || ref.from_checks || first_of_its_kind(in);
 
   const std::string d = in.domain.string(), p = problem.string(), dir = scratch().string(), tag = in.name.substr(in.name.find('/') + 1);
   const std::string priorities = dir + "/none.priorities";
@@ -249,7 +272,8 @@ TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
   };
   // All at once: most of each one's time is starting up.
   std::vector<std::pair<std::string, Process>> running;
-  for (const auto& [path, args] : commands) running.emplace_back(path, Process(args, scratch() / (tag + "." + std::to_string(running.size()) + ".err")));
+  if (through_the_binary)
+    for (const auto& [path, args] : commands) running.emplace_back(path, Process(args, scratch() / (tag + "." + std::to_string(running.size()) + ".err")));
   std::map<std::string, std::string> got;
   for (auto& [path, process] : running) {
     Exit r = process.wait(std::chrono::seconds(60));
