@@ -54,14 +54,13 @@ def reaching_problem(domain, tmp):
 FIRST_ERROR = re.compile(r"^(.*):(\d+):(\d+): error: (.*)$", re.M)
 
 
-def expected_error(domain, problem, alone):
+def expected_error(domain, problem):
+    """What `chop check DOMAIN PROBLEM` prints first (lang_reject_paths_test shows it is
+    what `chop check DOMAIN` alone prints for a domain file, with the problem written)."""
     r = run_tool("check", domain, problem)
     assert r.returncode == 20, r.stderr
     m = FIRST_ERROR.search(r.stderr)
     assert m, r.stderr
-    if alone:
-        only = FIRST_ERROR.search(run_tool("check", domain).stderr)
-        assert only and only.groups() == m.groups(), "the problem written here changes the first error"
     return m.group(1), int(m.group(2)), int(m.group(3)), m.group(4)
 
 
@@ -73,9 +72,8 @@ def raised(fn):
 
 @pytest.mark.parametrize("name,domain,problem", corpus(), ids=[c[0] for c in corpus()])
 def test_every_python_path_raises_the_positioned_error_chop_check_prints(name, domain, problem, tmp_path):
-    alone = problem is None
     problem = problem or reaching_problem(domain, tmp_path)
-    expected = expected_error(str(domain), str(problem), alone)
+    expected = expected_error(str(domain), str(problem))
     priorities = tmp_path / "none.priorities"
     priorities.write_text("(defpriorities none (:category any 1))\n")
     events = tmp_path / "none.events"

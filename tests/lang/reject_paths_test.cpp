@@ -9,6 +9,8 @@
 // A domain file of the corpus is given with a problem that requests every task its
 // methods define (written here), so that every method is reached and the problem does
 // not change what is reported first; a problem file of the corpus with its base domain.
+// One test per language and kind of file; each prints a line per file saying, for each
+// path, whether it gave the same error (the table of docs/jshop2-compat.md's note).
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -69,7 +71,6 @@ struct Input {
   bool hddl = false;
 };
 
-void PrintTo(const Input& in, std::ostream* os) { *os << in.name; }
 
 // "file:line:col: message" of a library diagnostic.
 std::string positioned(const diag::Diagnostic& d) { return d.pos.to_string() + ": " + d.message; }
@@ -246,55 +247,52 @@ bool first_of_its_kind(const Input& in) {
   return false;
 }
 
-class RejectPaths : public testing::TestWithParam<Input> {};
+// One file's paths: the reference error, the subcommands to run, what each gave.
+struct FileRun {
+  Input in;
+  fs::path problem;
+  Reference ref;
+  std::vector<std::pair<std::string, std::vector<std::string>>> commands;  // "chop plan" -> arguments
+  std::map<std::string, std::string> got;                                 // path -> its first error
+};
 
-TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
-  const Input& in = GetParam();
-  const fs::path problem = in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem;
-  const Reference ref = reference(in.domain, problem);
-  const std::string& expected = ref.error;
-  ASSERT_TRUE(positioned_text(expected)) << "not rejected with a position: '" << expected << "'";
-  if (in.problem.empty()) {
-    EXPECT_EQ(reference(in.domain, std::nullopt).error, expected) << "the problem written here changes the first error";
-  }
-  const bool through_the_binary = kEveryFileThroughTheBinary || ref.from_checks || first_of_its_kind(in);
-
-  const std::string d = in.domain.string(), p = problem.string(), dir = scratch().string(), tag = in.name.substr(in.name.find('/') + 1);
+FileRun prepare(const Input& in) {
+  FileRun f{in, in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem, {}, {}, {}};
+  f.ref = reference(in.domain, f.problem);
+  const bool through_the_binary = kEveryFileThroughTheBinary || f.ref.from_checks || first_of_its_kind(in);
+  if (!through_the_binary) return f;
+  const std::string d = in.domain.string(), p = f.problem.string(), dir = scratch().string(), tag = in.name.substr(in.name.find('/') + 1);
   const std::string priorities = dir + "/none.priorities";
-  const std::map<std::string, std::vector<std::string>> commands = {
-      {"check", {"check", d, p}},
-      {"plan", {"plan", d, p}},
-      {"validate", {"validate", d, p, dir + "/empty.plan"}},
-      {"run --events", {"run", d, p, "--priorities", priorities, "--events", dir + "/none.events"}},
-      {"run --journal", {"run", d, p, "--priorities", priorities, "--journal", dir + "/" + tag + ".no-journal"}},
-      {"serve", {"serve", d, p, "--priorities", priorities, "--port", "0", "--token-file", dir + "/" + tag + ".token"}},
-      {"convert", {"convert", "--to", in.hddl ? "jshop2" : "hddl", d, p}},
+  f.commands = {
+      {"chop check", {"check", d, p}},
+      {"chop plan", {"plan", d, p}},
+      {"chop validate", {"validate", d, p, dir + "/empty.plan"}},
+      {"chop run --events", {"run", d, p, "--priorities", priorities, "--events", dir + "/none.events"}},
+      {"chop run --journal", {"run", d, p, "--priorities", priorities, "--journal", dir + "/" + tag + ".no-journal"}},
+      {"chop serve", {"serve", d, p, "--priorities", priorities, "--port", "0", "--token-file", dir + "/" + tag + ".token"}},
+      {"chop convert", {"convert", "--to", in.hddl ? "jshop2" : "hddl", d, p}},
   };
-  // All at once: most of each one's time is starting up.
-  std::vector<std::pair<std::string, Process>> running;
-  if (through_the_binary)
-    for (const auto& [path, args] : commands) running.emplace_back(path, Process(args, scratch() / (tag + "." + std::to_string(running.size()) + ".err")));
-  std::map<std::string, std::string> got;
-  for (auto& [path, process] : running) {
-    Exit r = process.wait(std::chrono::seconds(60));
-    EXPECT_EQ(r.exit_code, 20) << "chop " << path << " on " << in.name << ":\n" << r.err;
-    got["chop " + path] = first_error(r.err);
-  }
+  return f;
+}
 
-  got["Session"] = api_error([&] {
+// The C++ API's paths, in this process.
+void run_api(FileRun& f) {
+  const std::string d = f.in.domain.string(), p = f.problem.string(), dir = scratch().string();
+  const std::string priorities = dir + "/none.priorities";
+  f.got["Session"] = api_error([&] {
     Session s;
     s.load_domain_file(d);
     s.load_problem_file(p);
     s.plan();
   });
-  got["Executive"] = api_error([&] {
+  f.got["Executive"] = api_error([&] {
     Executive ex;
     ex.load_domain_file(d);
     ex.load_problem_file(p);
     ex.load_priorities_file(priorities);
     ex.start();
   });
-  got["Simulation"] = api_error([&] {
+  f.got["Simulation"] = api_error([&] {
     Simulation sim;
     sim.load_domain_file(d);
     sim.load_problem_file(p);
@@ -302,22 +300,66 @@ TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
     sim.load_events_file(dir + "/none.events");
     sim.run(ExecutiveOptions{});
   });
-  std::string row = in.name + ":";
-  for (const auto& [path, message] : got) {
-    EXPECT_EQ(message, expected) << path << " on " << in.name;
-    row += " " + path + "=" + (message == expected ? "same" : "DIFFERENT");
+}
+
+// The subcommands of every file, many processes at a time: most of each one's time is
+// starting up. Each must exit with 20.
+void run_binary(std::vector<FileRun>& files) {
+  constexpr std::size_t kAtOnce = 32;
+  std::vector<std::pair<FileRun*, std::size_t>> jobs;  // a file and its command's index
+  for (auto& f : files)
+    for (std::size_t i = 0; i < f.commands.size(); ++i) jobs.emplace_back(&f, i);
+  for (std::size_t from = 0; from < jobs.size(); from += kAtOnce) {
+    std::vector<Process> window;
+    const std::size_t to = std::min(jobs.size(), from + kAtOnce);
+    for (std::size_t j = from; j < to; ++j) window.emplace_back(jobs[j].first->commands[jobs[j].second].second, scratch() / (std::to_string(j) + ".err"));
+    for (std::size_t j = from; j < to; ++j) {
+      FileRun& f = *jobs[j].first;
+      const std::string& path = f.commands[jobs[j].second].first;
+      Exit r = window[j - from].wait(std::chrono::seconds(60));
+      EXPECT_EQ(r.exit_code, 20) << path << " on " << f.in.name << ":\n" << r.err;
+      f.got[path] = first_error(r.err);
+    }
   }
-  std::cout << row << "\n";
 }
 
-std::string case_name(const testing::TestParamInfo<Input>& info) {
-  std::string n = info.param.name;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
+// A language and a kind of file: JSHOP2 or HDDL, domains or problems of the corpus.
+struct Group {
+  const char* name;
+  bool hddl, problems;
+};
+
+void PrintTo(const Group& g, std::ostream* os) { *os << g.name; }
+
+class RejectPaths : public testing::TestWithParam<Group> {};
+
+TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
+  const Group& g = GetParam();
+  std::vector<FileRun> files;
+  for (const Input& in : corpus())
+    if (in.hddl == g.hddl && in.problem.empty() != g.problems) files.push_back(prepare(in));
+  ASSERT_FALSE(files.empty());
+  run_binary(files);
+  for (FileRun& f : files) {
+    const std::string& expected = f.ref.error;
+    EXPECT_TRUE(positioned_text(expected)) << f.in.name << " is not rejected with a position: '" << expected << "'";
+    if (f.in.problem.empty()) {
+      EXPECT_EQ(reference(f.in.domain, std::nullopt).error, expected) << f.in.name << ": the problem written here changes the first error";
+    }
+    run_api(f);
+    std::string row = f.in.name + ":";
+    for (const auto& [path, message] : f.got) {
+      EXPECT_EQ(message, expected) << path << " on " << f.in.name;
+      row += " " + path + "=" + (message == expected ? "same" : "DIFFERENT");
+    }
+    std::cout << row << "\n";
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, RejectPaths, testing::ValuesIn(corpus()), case_name);
+INSTANTIATE_TEST_SUITE_P(Corpus, RejectPaths,
+                         testing::Values(Group{"jshop2_domains", false, false}, Group{"jshop2_problems", false, true},
+                                         Group{"hddl_domains", true, false}, Group{"hddl_problems", true, true}),
+                         [](const testing::TestParamInfo<Group>& group) { return std::string(group.param.name); });
 
 // A warning of the checks (an unknown subtask in a method of a task that another
 // method can do) goes to Session::warnings() and to stderr; stdout keeps JSHOP2's text alone.
