@@ -118,6 +118,8 @@ std::vector<Problem> problems() {
     std::sort(files.begin(), files.end());
     for (const auto& f : files) out.push_back({sanitize("home_" + f.stem().string()), home / "domain.jshop", f, "1", false});
   }
+  // Not silently fewer cases: a case that reports itself skipped (a failure under CI=true).
+  if (!fs::is_directory(jshop2) || !fs::is_directory(home)) out.push_back({"shared_files_absent", {}, {}, "1", false});
   // chop's own example: the suite runs even where ../shared is absent.
   fs::path example = fs::path(CHOP_SOURCE_DIR) / "examples" / "home";
   out.push_back({"example_home", example / "domain.jshop", example / "problem.jshop", "1", false});
@@ -267,6 +269,7 @@ class PlanFormats : public ::testing::TestWithParam<Problem> {};
 
 TEST_P(PlanFormats, JsonConformsToTheSchemaAndToItsTree) {
   const Problem& p = GetParam();
+  if (p.domain.empty()) CHOP_SKIP() << "shared JSHOP2 files not found under " << CHOP_SHARED_DIR;
   Output r = run(plan_command(p, "json"));
   json doc = json::parse(r.out);
   EXPECT_EQ(r.code, doc["plans"].empty() ? 1 : 0) << plan_command(p, "json");  // 1: no plan
@@ -290,6 +293,7 @@ TEST_P(PlanFormats, JsonConformsToTheSchemaAndToItsTree) {
 
 TEST_P(PlanFormats, TreeListsEveryActionInOrder) {
   const Problem& p = GetParam();
+  if (p.domain.empty()) CHOP_SKIP() << "shared JSHOP2 files not found under " << CHOP_SHARED_DIR;
   Output j = run(plan_command(p, "json"));
   Output t = run(plan_command(p, "tree"));
   json doc = json::parse(j.out);
@@ -306,6 +310,7 @@ TEST_P(PlanFormats, TreeListsEveryActionInOrder) {
 TEST_P(PlanFormats, DotRendersOneSvgNodePerTreeNode) {
   if (!have("dot")) CHOP_SKIP() << "Graphviz dot is not installed";
   const Problem& p = GetParam();
+  if (p.domain.empty()) CHOP_SKIP() << "shared JSHOP2 files not found under " << CHOP_SHARED_DIR;
   fs::path dot = out_dir() / (p.name + ".dot"), svg = out_dir() / (p.name + ".svg");
   ASSERT_LE(run(plan_command(p, "dot", "-o " + quote(dot.string()))).code, 1);
   ASSERT_EQ(run("dot -Tsvg " + quote(dot.string()) + " -o " + quote(svg.string())).code, 0);
