@@ -44,7 +44,7 @@ else()
   chop_add_skip_test(tests.skip_lint "python3 is needed for the skip lint")
 endif()
 
-foreach(area sexpr lang hddl search priority optimize io exec tool soak serve)
+foreach(area sexpr lang hddl search priority optimize io exec tool soak serve package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -20,7 +20,7 @@ DIRECT = [
     ("pytest.mark.skip", re.compile(r"\bmark\s*\.\s*skip(if)?\b")),
     ("unittest skip", re.compile(r"\bunittest\s*\.\s*(skip\w*|SkipTest)\b|\bSkipTest\b|@\s*skip(If|Unless)?\b")),
     ("skipTest", re.compile(r"\bskipTest\s*\(")),
-    ("exit code 77", re.compile(r"\bexit\s*\(?\s*(\w+\s*\?\s*\w+\s*:\s*)?77\b|\?\s*1\s*:\s*77\b")),
+    ("exit code 77", re.compile(r"\bexit\s*\(?\s*(\w+\s*\?\s*\w+\s*:\s*)?77\b|\?\s*1\s*:\s*77\b|\b1\s+if\b.*\belse\s+77\b")),
 ]
 
 
@@ -59,9 +59,10 @@ def main():
         "unittest skip": "@unittest.skip('later')",
         "skipTest": "        self.skipTest('no roscore')",
         "exit code 77": "process.exit(process.env.CI === 'true' ? 1 : 77);",
+        "exit code 77 ": 'return 1 if os.environ.get("CI") == "true" else 77',
     }
     for name, line in samples.items():
-        if not any(name in f for f in findings("sample", line)):
+        if not any(name.strip() in f for f in findings("sample", line)):
             failures.append(f"the lint does not find {name} in: {line}")
     for line in ("CHOP_SKIP() << \"no dot\";", "need(shutil.which('dot'), 'no dot')", "SKIP_RETURN_CODE 77"):
         if findings("sample", line):
