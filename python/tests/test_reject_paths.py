@@ -1,7 +1,9 @@
 # The reject corpus (tests/lang/reject, tests/hddl/reject) through the Python module:
 # chop.Session, chop.Executive and chop.Simulation each raise chop.Error with the
 # position and message `chop check` prints for the same files (the C++ paths and the
-# binary's subcommands: tests/lang/reject_paths_test.cpp).
+# binary's subcommands: tests/lang/reject_paths_test.cpp). A JSHOP2 domain file goes
+# also, with its problem naming two robots, through chop.Executive and chop.Simulation
+# with several robots (docs/fleet.md).
 import pathlib
 import re
 
@@ -26,10 +28,11 @@ def corpus():
     return out
 
 
-def reaching_problem(domain, tmp):
+def reaching_problem(domain, tmp, robots=False):
     """For a domain file: a problem requesting every task its methods define (so each
     method is reached, as by `chop check DOMAIN` alone); any problem for HDDL, whose
-    domain errors come before the problem is read."""
+    domain errors come before the problem is read. With robots, its initial state names
+    two robots."""
     if domain.suffix == ".hddl":
         text = "(define (problem p) (:domain any) (:htn :ordered-subtasks (and)) (:init))"
         path = tmp / (domain.stem + ".problem.hddl")
@@ -45,8 +48,9 @@ def reaching_problem(domain, tmp):
             if isinstance(item, list) and len(item) > 1 and item[0] == ":method" and isinstance(item[1], list):
                 head = item[1]
                 tasks.append("(" + " ".join([head[0]] + [f"c{i}" for i in range(len(head) - 1)]) + ")")
-        text = f"(defproblem reach {name} () ({' '.join(tasks)}))"
-        path = tmp / (domain.stem + ".problem.jshop")
+        atoms = "((robot r1) (robot r2))" if robots else "()"
+        text = f"(defproblem reach {name} {atoms} ({' '.join(tasks)}))"
+        path = tmp / (domain.stem + (".robots" if robots else "") + ".problem.jshop")
     path.write_text(text + "\n")
     return path
 
@@ -72,6 +76,7 @@ def raised(fn):
 
 @pytest.mark.parametrize("name,domain,problem", corpus(), ids=[c[0] for c in corpus()])
 def test_every_python_path_raises_the_positioned_error_chop_check_prints(name, domain, problem, tmp_path):
+    robots_problem = reaching_problem(domain, tmp_path, robots=True) if problem is None and domain.suffix == ".jshop" else None
     problem = problem or reaching_problem(domain, tmp_path)
     expected = expected_error(str(domain), str(problem))
     priorities = tmp_path / "none.priorities"
@@ -85,14 +90,14 @@ def test_every_python_path_raises_the_positioned_error_chop_check_prints(name, d
         s.load_problem(str(problem))
         s.plan()
 
-    def executive():
+    def executive(problem=problem):
         ex = chop.Executive()
         ex.load_domain(str(domain))
         ex.load_problem(str(problem))
         ex.load_priorities(str(priorities))
         ex.start()
 
-    def simulation():
+    def simulation(problem=problem):
         sim = chop.Simulation()
         sim.load_domain(str(domain))
         sim.load_problem(str(problem))
@@ -106,10 +111,26 @@ def test_every_python_path_raises_the_positioned_error_chop_check_prints(name, d
         s.load_problem_text(pathlib.Path(problem).read_text(errors="surrogateescape"), str(problem))
         s.plan()
 
-    for path, fn in (("Session", session), ("Executive", executive), ("Simulation", simulation)):
+    paths = [("Session", session), ("Executive", executive), ("Simulation", simulation)]
+    if robots_problem:
+        paths += [("Executive, 2 robots", lambda: executive(robots_problem)), ("Simulation, 2 robots", lambda: simulation(robots_problem))]
+    for path, fn in paths:
         assert raised(fn) == expected, f"{path} on {name}"
     if b"\0" not in domain.read_bytes() and all(b < 0x80 for b in domain.read_bytes()):
         assert raised(session_texts) == expected, f"Session.load_*_text on {name}"
+
+
+def test_the_robots_problem_takes_the_fleet_paths(tmp_path):
+    """On a domain the checks accept, the problem written with robots names both."""
+    domain = SOURCE / "tests" / "lang" / "accept" / "base_domain.jshop"
+    priorities = tmp_path / "none.priorities"
+    priorities.write_text("(defpriorities none (:category any 1))\n")
+    ex = chop.Executive()
+    ex.load_domain(str(domain))
+    ex.load_problem(str(reaching_problem(domain, tmp_path, robots=True)))
+    ex.load_priorities(str(priorities))
+    ex.start()
+    assert ex.robots == ["r1", "r2"]
 
 
 def test_the_corpus_holds_both_languages():

@@ -9,6 +9,9 @@
 // A domain file of the corpus is given with a problem that requests every task its
 // methods define (written here), so that every method is reached and the problem does
 // not change what is reported first; a problem file of the corpus with its base domain.
+// A JSHOP2 domain file also goes, with the same problem naming two robots, through the
+// paths of several robots (docs/fleet.md): chop run, Executive and Simulation then share
+// the requests among the robots (exec::Fleet), and must refuse the domain as well.
 // One test per language and kind of file; each prints a line per file saying, for each
 // path, whether it gave the same error (the table of docs/jshop2-compat.md's note).
 #include <gtest/gtest.h>
@@ -101,8 +104,9 @@ Reference reference(const fs::path& domain, const std::optional<fs::path>& probl
 
 // A problem requesting every task the domain's methods define, with made-up constants.
 // For a domain that cannot be read, any problem: it is never read.
-fs::path reaching_problem(const fs::path& domain, bool hddl) {
-  const fs::path out = scratch() / (domain.stem().string() + (hddl ? ".problem.hddl" : ".problem.jshop"));
+// With `robots`, its initial state names two robots, (robot r1) (robot r2).
+fs::path reaching_problem(const fs::path& domain, bool hddl, bool robots = false) {
+  const fs::path out = scratch() / (domain.stem().string() + (hddl ? ".problem.hddl" : robots ? ".robots.problem.jshop" : ".problem.jshop"));
   if (hddl) {
     write_text(out, "(define (problem p) (:domain any) (:htn :ordered-subtasks (and)) (:init))\n");
     return out;
@@ -119,7 +123,8 @@ fs::path reaching_problem(const fs::path& domain, bool hddl) {
     }
   } catch (const diag::InputError&) {
   }
-  write_text(out, "(defproblem reach " + (model.domain.name.empty() ? std::string("any") : model.domain.name) + " () (" + tasks + "))\n");
+  const std::string atoms = robots ? "((robot r1) (robot r2))" : "()";
+  write_text(out, "(defproblem reach " + (model.domain.name.empty() ? std::string("any") : model.domain.name) + " " + atoms + " (" + tasks + "))\n");
   return out;
 }
 
@@ -251,13 +256,15 @@ bool first_of_its_kind(const Input& in) {
 struct FileRun {
   Input in;
   fs::path problem;
+  fs::path robots_problem;  // a JSHOP2 domain file's problem with two robots; empty otherwise
   Reference ref;
   std::vector<std::pair<std::string, std::vector<std::string>>> commands;  // "chop plan" -> arguments
   std::map<std::string, std::string> got;                                 // path -> its first error
 };
 
 FileRun prepare(const Input& in) {
-  FileRun f{in, in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem, {}, {}, {}};
+  FileRun f{in, in.problem.empty() ? reaching_problem(in.domain, in.hddl) : in.problem, {}, {}, {}, {}};
+  if (in.problem.empty() && !in.hddl) f.robots_problem = reaching_problem(in.domain, false, true);
   f.ref = reference(in.domain, f.problem);
   const bool through_the_binary = kEveryFileThroughTheBinary || f.ref.from_checks || first_of_its_kind(in);
   if (!through_the_binary) return f;
@@ -272,6 +279,8 @@ FileRun prepare(const Input& in) {
       {"chop serve", {"serve", d, p, "--priorities", priorities, "--port", "0", "--token-file", dir + "/" + tag + ".token"}},
       {"chop convert", {"convert", "--to", in.hddl ? "jshop2" : "hddl", d, p}},
   };
+  if (!f.robots_problem.empty())
+    f.commands.push_back({"chop run, 2 robots", {"run", d, f.robots_problem.string(), "--priorities", priorities, "--events", dir + "/none.events"}});
   return f;
 }
 
@@ -296,6 +305,23 @@ void run_api(FileRun& f) {
     Simulation sim;
     sim.load_domain_file(d);
     sim.load_problem_file(p);
+    sim.load_priorities_file(priorities);
+    sim.load_events_file(dir + "/none.events");
+    sim.run(ExecutiveOptions{});
+  });
+  if (f.robots_problem.empty()) return;
+  const std::string rp = f.robots_problem.string();
+  f.got["Executive, 2 robots"] = api_error([&] {
+    Executive ex;
+    ex.load_domain_file(d);
+    ex.load_problem_file(rp);
+    ex.load_priorities_file(priorities);
+    ex.start();
+  });
+  f.got["Simulation, 2 robots"] = api_error([&] {
+    Simulation sim;
+    sim.load_domain_file(d);
+    sim.load_problem_file(rp);
     sim.load_priorities_file(priorities);
     sim.load_events_file(dir + "/none.events");
     sim.run(ExecutiveOptions{});
@@ -346,6 +372,9 @@ TEST_P(RejectPaths, EveryPathGivesTheSamePositionedError) {
     if (f.in.problem.empty()) {
       EXPECT_EQ(reference(f.in.domain, std::nullopt).error, expected) << f.in.name << ": the problem written here changes the first error";
     }
+    if (!f.robots_problem.empty()) {
+      EXPECT_EQ(reference(f.in.domain, f.robots_problem).error, expected) << f.in.name << ": the robots change the first error";
+    }
     run_api(f);
     std::string row = f.in.name + ":";
     for (const auto& [path, message] : f.got) {
@@ -384,6 +413,26 @@ TEST(StaticCheckWarnings, GoToWarningsAndStderrNeverStdout) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(read_text(out), "\n1 plan(s) were found:\n\nPlan #1:\nPlan cost: 1.0\n\n(!go)\n--------------------\n\n\n");
   EXPECT_EQ(read_text(err).substr(0, read_text(err).find('\n')), warning);
+}
+
+// The problem written with two robots does take the paths of several robots: on a domain
+// the checks accept, the executive and the simulation name both robots.
+TEST(RejectPathsCorpus, TheRobotsProblemTakesTheFleetPaths) {
+  const fs::path d = kSource / "tests/lang/accept/base_domain.jshop", p = reaching_problem(d, false, true);
+  const std::string priorities = (scratch() / "none.priorities").string();
+  Executive ex;
+  ex.load_domain_file(d.string());
+  ex.load_problem_file(p.string());
+  ex.load_priorities_file(priorities);
+  ex.start();
+  EXPECT_EQ(ex.robots(), (std::vector<std::string>{"r1", "r2"}));
+  Simulation sim;
+  sim.load_domain_file(d.string());
+  sim.load_problem_file(p.string());
+  sim.load_priorities_file(priorities);
+  sim.load_events_file((scratch() / "none.events").string());
+  sim.run(ExecutiveOptions{});
+  EXPECT_EQ(sim.robots(), (std::vector<std::string>{"r1", "r2"}));
 }
 
 TEST(RejectPathsCorpus, HoldsBothCorpora) {
