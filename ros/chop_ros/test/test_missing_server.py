@@ -33,6 +33,9 @@ class MissingServer(unittest.TestCase):
         self.assertIsNotNone(result, "the request hung")
         self.assertEqual(result.outcome, "failed", result.reason)
         self.assertEqual(result.failures, 2)
+        # The result and the log's events come on different topics: the second failure's
+        # event may arrive just after the result.
+        wait_until(lambda: len(self.fails_with("no skill server 'skill/power_on'")) >= 2, 5)
         fails = self.fails_with("no skill server 'skill/power_on'")
         self.assertEqual(len(fails), 2, [e.text for _, e in self.log.of_kind("fail")])
         starts = [t for t, e in self.log.of_kind("start") if "(!power-on tv)" in e.text]
@@ -51,6 +54,7 @@ class MissingServer(unittest.TestCase):
         result = Requests.finished(h, 30)
         self.assertIsNotNone(result, "the request hung")
         self.assertEqual(result.outcome, "failed", result.reason)
+        wait_until(lambda: len(self.fails_with("did not answer in time")) >= 2, 5)
         fails = self.fails_with("did not answer in time")
         self.assertEqual(len(fails), 2, [e.text for _, e in self.log.of_kind("fail")])
         starts = [t for t, e in self.log.of_kind("start") if "(!lift person2)" in e.text]
