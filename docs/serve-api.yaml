@@ -43,7 +43,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Forbidden"}
         "413": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/NotJson"}
         "422": {$ref: "#/components/responses/Error"}
     get:
       summary: >
@@ -118,7 +118,7 @@ paths:
         "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/NotJson"}
         "422": {$ref: "#/components/responses/Error"}
   /world:
     post:
@@ -135,7 +135,7 @@ paths:
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Forbidden"}
-        "415": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/NotJson"}
         "422": {$ref: "#/components/responses/Error"}
   /plan:
     get:
@@ -247,6 +247,14 @@ components:
   responses:
     Error:
       description: refused; nothing changed
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    NotJson:
+      description: >
+        refused, nothing changed: the body was not sent as application/json (curl -d alone sends
+        application/x-www-form-urlencoded). The message says so and how to send it:
+        "expected Content-Type: application/json, found 'application/x-www-form-urlencoded'; send
+        the JSON body with the header 'Content-Type: application/json' (curl: -H 'Content-Type:
+        application/json')"
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Forbidden:
       description: the credential is known, but its role may not make this call; `needs` lists the roles that may (x-roles)

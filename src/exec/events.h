@@ -41,6 +41,7 @@ struct Event {
   lang::TermId robot = 0;
   diag::SourcePos robot_pos;
   diag::SourcePos pos;
+  diag::SourcePos task_pos;     // REQUEST: where the task is written
 };
 
 struct EventsFile {

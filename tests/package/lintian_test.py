@@ -8,13 +8,15 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from skip import skip  # noqa: E402  (a skip, but a failure under CI=true)
+
 PACKAGES = os.environ["CHOP_PACKAGES_DIR"]
 
 
 def main():
     if not shutil.which("lintian"):
-        print("skipped: lintian is not installed (scripts/deps.sh test installs it)")
-        return 1 if os.environ.get("CI") == "true" else 77
+        skip("lintian is not installed (scripts/deps.sh test installs it)")
     debs = sorted(glob.glob(os.path.join(PACKAGES, "*.deb")))
     if not debs:
         print(f"FAIL: no package in {PACKAGES}")

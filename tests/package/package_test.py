@@ -14,6 +14,9 @@ import sys
 import tempfile
 import unittest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from skip import skip  # noqa: E402  (a skip, but a failure under CI=true)
+
 PACKAGES = os.environ["CHOP_PACKAGES_DIR"]
 BUILD_TOOL = os.environ["CHOP_TOOL"]
 SOURCE = os.environ["CHOP_SOURCE_DIR"]
@@ -21,13 +24,6 @@ VERSION = os.environ["CHOP_VERSION"]
 WITH_PYTHON = os.environ.get("CHOP_WITH_PYTHON") == "ON"
 WITH_ROS = os.environ.get("CHOP_WITH_ROS") == "ON"
 DEBIAN_PYTHON = "/usr/bin/python3"  # the Python the module is built for and packaged for
-
-
-def skip_or_fail(why):
-    """A missing prerequisite: a skip, but a failure under CI=true (every one is installed there)."""
-    if os.environ.get("CI") == "true":
-        raise AssertionError("a skip fails under CI=true; skipped because: " + why)
-    raise unittest.SkipTest(why)
 
 
 def run(args, **kw):
@@ -167,14 +163,14 @@ class FilesTest(unittest.TestCase):
 
     def test_python3_chop_holds_the_module_where_debians_python_reads_it(self):
         if not WITH_PYTHON:
-            skip_or_fail("the Python module is not built (pybind11-dev, python3-dev)")
+            skip("the Python module is not built (pybind11-dev, python3-dev)", case=self)
         files = self.contents("python3-chop")
         self.assertIn("/usr/lib/python3/dist-packages/chop/__init__.py", files)
         self.assertTrue(any(re.match(r"/usr/lib/python3/dist-packages/chop/_chop\.cpython-.*\.so$", f) for f in files), files)
 
     def test_chop_ros_holds_the_node_and_the_messages(self):
         if not WITH_ROS:
-            skip_or_fail("the ROS node is not built (Debian's ROS 1 packages)")
+            skip("the ROS node is not built (Debian's ROS 1 packages)", case=self)
         files = self.contents("chop-ros")
         for f in ("/usr/lib/chop_ros/chop_ros", "/usr/share/chop_ros/launch/home.launch", "/usr/share/chop_msgs/package.xml",
                   "/usr/lib/python3/dist-packages/chop_msgs/msg/__init__.py"):
@@ -239,7 +235,7 @@ class ServeTest(unittest.TestCase):
 class PythonModuleTest(unittest.TestCase):
     def test_import_chop_from_the_unpacked_root_plans_the_home_example(self):
         if not WITH_PYTHON:
-            skip_or_fail("the Python module is not built (pybind11-dev, python3-dev)")
+            skip("the Python module is not built (pybind11-dev, python3-dev)", case=self)
         site = root_path("usr/lib/python3/dist-packages")
         home = root_path("usr/share/doc/chop/examples/home")
         script = ("import chop\n"
@@ -267,7 +263,7 @@ class ManPagesTest(unittest.TestCase):
 
     def test_every_page_says_what_help_says(self):
         if not shutil.which("man"):
-            skip_or_fail("man (man-db) is not installed")
+            skip("man (man-db) is not installed", case=self)
         for sub in [None, *subcommands()]:
             page = "chop.1.gz" if sub is None else f"chop-{sub}.1.gz"
             text = self.render(page)
@@ -281,7 +277,7 @@ class ManPagesTest(unittest.TestCase):
 class ServiceUnitTest(unittest.TestCase):
     def test_systemd_analyze_verify_accepts_the_unit(self):
         if not shutil.which("systemd-analyze"):
-            skip_or_fail("systemd-analyze (systemd) is not installed")
+            skip("systemd-analyze (systemd) is not installed", case=self)
         with open(root_path("lib/systemd/system/chop-serve.service")) as f:
             unit = f.read()
         start = re.search(r"^ExecStart=(\S+) serve --config (\S+)$", unit, re.M)

@@ -11,7 +11,7 @@ endif()
 
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
-  message(WARNING "python3 not found: the chop serve tests are not registered")
+  chop_add_skip_test(serve.api "python3 is needed for the chop serve tests")
   return()
 endif()
 set(CHOP_SERVE_TEST_ENV "CHOP_TOOL=$<TARGET_FILE:chop_tool>;CHOP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -36,8 +36,7 @@ if(CHOP_NPM AND CHOP_NODE)
     # Alone: Chromium beside the ROS tests' roscore on two cores made its waits time out.
     RUN_SERIAL TRUE)
 else()
-  add_test(NAME serve.page COMMAND sh -c "echo 'skipped: node and npm are needed'; test \"$CI\" != true && exit 77")
-  set_tests_properties(serve.page PROPERTIES SKIP_RETURN_CODE 77)
+  chop_add_skip_test(serve.page "node and npm are needed for the live page test")
 endif()
 
 # examples/home-live end to end: the server, the worker, curl; the schedule equals chop run --journal.
@@ -45,4 +44,22 @@ find_program(CHOP_CURL curl)
 if(CHOP_CURL)
   add_test(NAME serve.home_live COMMAND ${PROJECT_SOURCE_DIR}/examples/home-live/run.sh $<TARGET_FILE:chop_tool>)
   set_tests_properties(serve.home_live PROPERTIES TIMEOUT 300)
+else()
+  chop_add_skip_test(serve.home_live "curl is needed for the home-live example")
 endif()
+
+# Durability proved: chop serve under an LD_PRELOAD shim that logs the journal's writes,
+# flushes and the replies (journal_shim.cpp), and each SIGKILL made a power cut that drops
+# or tears what no flush covered (docs/serve.md). bench/power_cut_soak.sh runs 500 and more.
+add_library(chop_journal_shim MODULE journal_shim.cpp)
+target_link_libraries(chop_journal_shim PRIVATE chop_warnings ${CMAKE_DL_LIBS})
+add_test(NAME serve.power_cut COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/power_cut_test.py)
+# 40 cuts; 20 with the sanitizers, whose server starts several times slower.
+if(CHOP_SANITIZE)
+  set(chop_power_cuts 20)
+else()
+  set(chop_power_cuts 40)
+endif()
+set_tests_properties(serve.power_cut PROPERTIES
+  ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_JOURNAL_SHIM=$<TARGET_FILE:chop_journal_shim>;CHOP_POWER_CUTS=${chop_power_cuts}"
+  SKIP_RETURN_CODE 77 TIMEOUT 600)

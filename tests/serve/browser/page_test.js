@@ -13,6 +13,7 @@ const os = require("node:os");
 const path = require("node:path");
 const readline = require("node:readline");
 const puppeteer = require("puppeteer-core");
+const { skip } = require("../../support/skip.js");
 
 const source = process.env.CHOP_SOURCE_DIR || path.join(__dirname, "..", "..", "..");
 const tool = process.env.CHOP_TOOL || path.join(source, "build", "release", "chop");
@@ -90,16 +91,10 @@ function roundTicksProblem(ticks) {
 const sleep = ms => new Promise(r => setTimeout(r, ms));
 
 async function main() {
-  if (!fs.existsSync(chromium)) {
-    console.log("skipped: no Chromium at " + chromium);
-    process.exit(process.env.CI === "true" ? 1 : 77);
-  }
+  if (!fs.existsSync(chromium)) skip("no Chromium at " + chromium);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "chop-page-"));
   const tls = makeCertificate(dir);
-  if (!tls) {
-    console.log("skipped: the openssl tool is missing");
-    process.exit(process.env.CI === "true" ? 1 : 77);
-  }
+  if (!tls) skip("the openssl tool is missing");
   const server = await startServer(dir, tls);
   // The robot's calls with the robot's token; the caregiver's with the caregiver's.
   const api = (method, route, body, role = "caregiver") => request(server.url + route, method, server.token[role], body, tls.pem);
