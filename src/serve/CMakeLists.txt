@@ -11,6 +11,7 @@ add_library(chop_serve STATIC
   access.cpp
   tls.cpp
   journal.cpp
+  views.cpp
   service.cpp
   page.cpp
   server.cpp)

@@ -53,6 +53,7 @@ std::string op_line(const Op& op) {
       j["delete"] = op.change.del;
       break;
   }
+  if (!op.robot.empty()) j["robot"] = op.robot;
   if (!op.key.empty()) j["key"] = op.key;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -124,6 +125,10 @@ Op parse_op_line(const std::string& line, const std::string& file, uint32_t line
       break;
   }
   if (j.contains("key") && j["key"].is_string()) op.key = j["key"].get<std::string>();
+  if (j.contains("robot")) {
+    if (!j["robot"].is_string()) throw_at(file, padded, base, "journal line's \"robot\" must be a string, a robot's name");
+    op.robot = j["robot"].get<std::string>();
+  }
   return op;
 }
 
@@ -161,17 +166,17 @@ JournalContents read_journal(const std::string& path) {
 void apply_op(Executive& ex, Op& op) {
   switch (op.kind) {
     case Op::Kind::SUBMIT:
-      op.id = ex.submit(op.task, op.time, "request", op.deadline >= 0 ? std::optional<double>(op.deadline) : std::nullopt);
+      op.id = ex.submit(op.task, op.time, "request", op.deadline >= 0 ? std::optional<double>(op.deadline) : std::nullopt, op.robot);
       break;
     case Op::Kind::CANCEL: ex.cancel(static_cast<uint32_t>(op.id), op.time); break;
     case Op::Kind::NEXT: {
-      std::optional<Action> a = ex.next_action(op.time);
+      std::optional<Action> a = ex.next_action(op.robot, op.time);
       op.id = a ? a->id : 0;
       break;
     }
     case Op::Kind::DONE: ex.done(op.id, op.time); break;
     case Op::Kind::FAILED: ex.failed(op.id, op.change, op.time, op.why); break;
-    case Op::Kind::WORLD: ex.update_world(op.change, op.time, "world"); break;
+    case Op::Kind::WORLD: ex.update_world(op.change, op.time, "world", op.robot); break;
   }
 }
 

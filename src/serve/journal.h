@@ -13,6 +13,11 @@
 //   {"t":20.0,"op":"cancel","request":3}
 //   {"t":21.0,"op":"world","add":[],"delete":["(blocked kitchen)"]}
 //
+// With several robots, "robot" names the robot a line is about: the one a "next" asked
+// for, the one whose action a "done" or "failed" reported (for the reader: the action's
+// id says it), the one a "submit" was pinned to, the one whose sensors a "world" came
+// from. Lines of a problem without robots have no "robot".
+//
 // `key` is the caller's Idempotency-Key, when it gave one: a retried call with the same
 // key is answered without being applied again, also after a restart.
 #pragma once
@@ -41,6 +46,8 @@ struct Op {
   WorldChange change;   // FAILED, WORLD
   std::string why;      // FAILED
   std::string key;      // the caller's Idempotency-Key, or empty
+  std::string robot;    // NEXT: the robot asked for; DONE, FAILED: the action's; SUBMIT: the
+                        // robot it is pinned to; WORLD: whose sensors saw it; empty: none
 };
 
 const char* op_name(Op::Kind k);  // "submit", "cancel", ...

@@ -8,6 +8,7 @@
 
 #include "serve/page.h"
 #include "serve/positioned.h"
+#include "serve/views.h"
 
 namespace chop::serve {
 
@@ -18,24 +19,6 @@ namespace {
 constexpr const char* BODY = "request body";
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
-
-json time_or_null(double t) { return t < 0 ? json(nullptr) : json(t); }
-
-json request_json(const RequestInfo& r) {
-  return {{"id", r.id},          {"task", r.task},
-          {"category", r.category}, {"rank", r.rank},
-          {"table_time", r.table_time}, {"status", to_string(r.state)},
-          {"arrival", r.arrival}, {"start", time_or_null(r.start)},
-          {"finish", time_or_null(r.finish)}, {"reason", r.reason},
-          {"actions", r.actions}, {"failures", r.failures},
-          {"preemptions", r.preemptions}, {"deadline", time_or_null(r.deadline)}};
-}
-
-json action_object(const Action& a, double lease_end) {
-  return {{"id", a.id},       {"action", a.text},     {"name", a.name}, {"args", a.args},
-          {"request", a.request}, {"cost", a.cost},   {"duration", a.duration},
-          {"start", a.start}, {"lease_end", lease_end}};
-}
 
 Reply error_reply(int status, const Diagnostic& d) {
   Reply r;
@@ -196,14 +179,36 @@ std::optional<Reply> forbid(const Credential& who, Permission p) {
                                          ") needs the role " + roles_text(needs));
 }
 
-// The action routes: the role, then whether the credential controls the robot whose
-// action it is (`robot`: the one the call or the action names; "" for the sole robot).
-std::optional<Reply> forbid_actions(const Credential& who, const std::string& robot) {
-  if (auto r = forbid(who, Permission::ACTIONS)) return r;
-  // The executive drives one robot: its actions name none, and every robot credential
-  // controls it (controls_robot's sole_robot).
-  if (controls_robot(who, robot, true)) return std::nullopt;
-  return forbidden_reply(who, {Role::ADMIN}, "the credential '" + who.name + "' does not control the robot '" + robot + "'");
+// Whether the credential controls the robot whose action it is (`robot`: the one the call
+// or the action names). With one robot every robot credential does (controls_robot's
+// sole_robot); with several, a robot's credential its own robot only.
+std::optional<Reply> forbid_robot(const Credential& who, const std::string& robot, bool sole_robot) {
+  if (controls_robot(who, robot, sole_robot)) return std::nullopt;
+  return forbidden_reply(who, {Role::ADMIN}, "the credential '" + who.name + "' (role " + role_name(who.role) + ") controls the robot '" + who.name +
+                                                 "' only; this call is about the robot '" + robot + "': it needs that robot's credential or the role admin");
+}
+
+// The robot a body names in its "robot" field ("" when it names none), or the reply
+// refusing a field that is not a robot's name.
+std::optional<Reply> read_robot(const Call& call, const json& j, std::string& robot) {
+  if (!j.contains("robot") || j["robot"].is_null()) return std::nullopt;
+  if (!j["robot"].is_string() || j["robot"].get<std::string>().empty()) {
+    std::size_t at = call.body.find("\"robot\"");
+    return error_reply(400, diagnostic_at(BODY, call.body, at == std::string::npos ? 0 : at,
+                                          "expected \"robot\" to be a robot's name, such as {\"robot\": \"r1\"}, found " + dump(j["robot"]).substr(0, 100)));
+  }
+  robot = j["robot"].get<std::string>();
+  return std::nullopt;
+}
+
+// The message of ROBOT_NEEDED or UNKNOWN_ROBOT for POST /actions/next, saying what to send.
+std::string robot_error(const StateError& e, const std::vector<std::string>& robots) {
+  std::string what = e.what();
+  const std::string prefix = "running: ";
+  if (what.compare(0, prefix.size(), prefix) == 0) what = what.substr(prefix.size());
+  if (!robots.empty()) what += "; send {\"robot\": \"" + robots[0] + "\"} to ask for " + robots[0] + "'s next action";
+  else what += "; this problem names no robots: leave \"robot\" out";
+  return "POST /actions/next: " + what;
 }
 
 }  // namespace
@@ -212,15 +217,13 @@ std::string error_json(const Diagnostic& d) {
   return dump({{"error", {{"message", d.message}, {"file", d.file}, {"line", d.line}, {"column", d.column}, {"rendered", d.rendered}}}});
 }
 
-std::string action_json(const Action& a, double lease_end) { return dump(action_object(a, lease_end)); }
 
 Service::Service(Executive& ex, ServiceOptions options) : ex_(ex), options_(std::move(options)) {
   clock_ = [this] { return ex_.now(); };
   subscription_ = ex_.subscribe([this](const Event& e) {
     ++events_seen_;
-    json j = {{"seq", e.seq}, {"time", e.time}, {"kind", e.kind}, {"request", e.request}, {"text", e.text}};
     std::lock_guard<std::mutex> lock(events_mutex_);
-    events_.emplace_back(e.seq, dump(j));
+    events_.emplace_back(e.seq, dump(event_object(e)));
     while (events_.size() > options_.event_buffer) events_.pop_front();
     events_cv_.notify_all();
   });
@@ -238,7 +241,7 @@ std::string Service::open_journal() {
   replay_journal(ex_, options_.journal, contents);
   for (const Op& op : contents.ops) {
     last_time_ = std::max(last_time_, op.time);
-    if (!op.key.empty()) remember(op.key, reply_for(op));
+    if (!op.key.empty()) remember(op.key, reply_for(op), op.robot);
   }
   replayed_ = contents.ops.size();
   journal_.open(options_.journal, contents.good_bytes);
@@ -315,24 +318,25 @@ Reply Service::route(const Call& call) {
   }
   if (s.size() == 2 && s[0] == "actions" && s[1] == "next") {
     if (m != "POST") return method_not_allowed("POST");
-    if (auto r = forbid_actions(who, "")) return *r;
-    return next_action();
+    if (auto r = forbid(who, Permission::ACTIONS)) return *r;
+    return next_action(call, who);
   }
   if (s.size() == 3 && s[0] == "actions" && (s[2] == "done" || s[2] == "failed")) {
     if (m != "POST") return method_not_allowed("POST");
-    if (auto r = forbid_actions(who, "")) return *r;
+    if (auto r = forbid(who, Permission::ACTIONS)) return *r;
     std::optional<uint64_t> id = parse_id(s[1]);
     if (!id) return error_reply(404, "no action has id '" + s[1].substr(0, 40) + "'");
-    return report(*id, s[2] == "done", call);
+    return report(*id, s[2] == "done", call, who);
   }
   if (s.size() == 1 && s[0] == "world") {
     if (m != "POST") return method_not_allowed("POST");
     if (auto r = forbid(who, Permission::WORLD)) return *r;
-    return world(call);
+    return world(call, who);
   }
-  if (s.size() == 1 && (s[0] == "plan" || s[0] == "schedule" || s[0] == "task-kinds" || s[0] == "axis")) {
+  if (s.size() == 1 && (s[0] == "plan" || s[0] == "schedule" || s[0] == "task-kinds" || s[0] == "axis" || s[0] == "robots")) {
     if (m != "GET") return method_not_allowed("GET");
     if (auto r = forbid(who, Permission::READ)) return *r;
+    if (s[0] == "robots") return robots();
     return s[0] == "plan" ? plan() : s[0] == "schedule" ? schedule() : s[0] == "axis" ? axis(call) : task_kinds();
   }
   if (call.path == "/me") {
@@ -413,15 +417,15 @@ std::optional<Reply> Service::replayed_reply(const std::string& key) const {
   if (key.empty()) return std::nullopt;
   auto it = replies_.find(key);
   if (it == replies_.end()) return std::nullopt;
-  Reply r = it->second;
+  Reply r = it->second.reply;
   r.status = 200;
   r.headers.emplace_back("Idempotent-Replayed", "true");
   return r;
 }
 
-void Service::remember(const std::string& key, const Reply& reply) {
+void Service::remember(const std::string& key, const Reply& reply, const std::string& robot) {
   if (key.empty() || options_.idempotency_keys == 0) return;
-  if (replies_.emplace(key, reply).second) reply_order_.push_back(key);
+  if (replies_.emplace(key, Remembered{reply, robot}).second) reply_order_.push_back(key);
   while (reply_order_.size() > options_.idempotency_keys) {
     replies_.erase(reply_order_.front());
     reply_order_.pop_front();
@@ -445,11 +449,23 @@ void Service::commit(Op& op) {
   if (op.within >= 0) op.deadline = op.time + op.within;
   apply_op(ex_, op);  // throws, changing nothing, for input that does not fit
   if (journal_.is_open()) journal_.write(op);  // made durable by handle() before the reply
-  remember(op.key, reply_for(op));
+  remember(op.key, reply_for(op), op.robot);
+}
+
+double Service::lease_end(const Action& a) const { return a.start + std::max(options_.lease_min, options_.lease_factor * a.duration); }
+
+std::string Service::robot_of(uint64_t action, const std::string& key) const {
+  for (const Action& a : ex_.running_actions())
+    if (a.id == action) return a.robot;
+  if (!key.empty()) {
+    auto it = replies_.find(key);
+    if (it != replies_.end()) return it->second.robot;
+  }
+  return "";
 }
 
 Reply Service::submit(const Call& call) {
-  auto body = read_body(call, false, {"task", "within"});
+  auto body = read_body(call, false, {"task", "within", "robot"});
   if (auto* r = std::get_if<Reply>(&body)) return *r;
   const json& j = std::get<json>(body);
   if (!j.contains("task") || !j["task"].is_string())
@@ -464,6 +480,8 @@ Reply Service::submit(const Call& call) {
     }
     within = w.get<double>();
   }
+  std::string robot;
+  if (auto r = read_robot(call, j, robot)) return *r;
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto r = replayed_reply(call.idempotency_key)) return *r;
   Op op;
@@ -471,10 +489,13 @@ Reply Service::submit(const Call& call) {
   op.task = j["task"].get<std::string>();
   op.key = call.idempotency_key;
   op.within = within;
+  op.robot = robot;
   try {
     commit(op);
   } catch (const Error& e) {
     return error_reply(422, e.diagnostic());
+  } catch (const StateError& e) {
+    return error_reply(state_status(e), e.what());
   }
   Reply r = reply_for(op);
   r.headers.emplace_back("Location", "/requests/" + std::to_string(op.id));
@@ -500,19 +521,30 @@ Reply Service::cancel(uint32_t id, const Call& call) {
   }
 }
 
-Reply Service::next_action() {
+Reply Service::next_action(const Call& call, const Credential& who) {
+  auto body = read_body(call, true, {"robot"});
+  if (auto* r = std::get_if<Reply>(&body)) return *r;
+  std::string robot;
+  if (auto r = read_robot(call, std::get<json>(body), robot)) return *r;
   std::lock_guard<std::mutex> lock(mutex_);
-  auto lease_end = [&](const Action& a) { return a.start + std::max(options_.lease_min, options_.lease_factor * a.duration); };
-  if (std::optional<Action> a = ex_.running()) return json_reply(200, action_object(*a, lease_end(*a)));
+  try {
+    // Which robot first (ROBOT_NEEDED, UNKNOWN_ROBOT), then whether the caller controls it.
+    std::optional<Action> running = ex_.running(robot);
+    if (auto r = forbid_robot(who, robot, sole_robot())) return *r;
+    if (running) return json_reply(200, action_object(*running, lease_end(*running)));
+  } catch (const StateError& e) {
+    return error_reply(state_status(e), robot_error(e, ex_.robots()));
+  }
   Op op;
   op.kind = Op::Kind::NEXT;
   op.time = now();
+  op.robot = robot;
   const uint64_t events_before = events_seen_;
   apply_op(ex_, op);
   // A call that gave nothing but replanned (a request found impossible, say) changed
   // the executive too: it is journaled, so a replay makes the same decisions.
   if ((op.id != 0 || events_seen_ != events_before) && journal_.is_open()) journal_.write(op);
-  std::optional<Action> a = ex_.running();
+  std::optional<Action> a = ex_.running(robot);
   if (!a) {
     Reply r;
     r.status = 204;
@@ -521,7 +553,7 @@ Reply Service::next_action() {
   return json_reply(200, action_object(*a, lease_end(*a)));
 }
 
-Reply Service::report(uint64_t action, bool ok, const Call& call) {
+Reply Service::report(uint64_t action, bool ok, const Call& call, const Credential& who) {
   Op op;
   op.kind = ok ? Op::Kind::DONE : Op::Kind::FAILED;
   op.id = action;
@@ -541,6 +573,8 @@ Reply Service::report(uint64_t action, bool ok, const Call& call) {
     if (auto* r = std::get_if<Reply>(&body)) return *r;
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  op.robot = robot_of(action, call.idempotency_key);
+  if (auto r = forbid_robot(who, op.robot, sole_robot())) return *r;
   if (auto r = replayed_reply(call.idempotency_key)) return *r;
   try {
     commit(op);
@@ -552,7 +586,7 @@ Reply Service::report(uint64_t action, bool ok, const Call& call) {
   return reply_for(op);
 }
 
-Reply Service::world(const Call& call) {
+Reply Service::world(const Call& call, const Credential& who) {
   auto body = read_body(call, false, {"add", "delete"});
   if (auto* r = std::get_if<Reply>(&body)) return *r;
   const json& j = std::get<json>(body);
@@ -563,6 +597,12 @@ Reply Service::world(const Call& call) {
   if (auto r = read_atoms(call, j, "delete", op.change.del)) return *r;
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto r = replayed_reply(call.idempotency_key)) return *r;
+  // A robot's own sensors: the log says whose (a robot credential of no robot of the
+  // problem, as with one implicit robot, says nothing).
+  if (who.role == Role::ROBOT) {
+    const std::vector<std::string> names = ex_.robots();
+    if (std::find(names.begin(), names.end(), who.name) != names.end()) op.robot = who.name;
+  }
   try {
     commit(op);
   } catch (const Error& e) {
@@ -590,36 +630,23 @@ Reply Service::get_request(uint32_t id) const {
 
 Reply Service::plan() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  json steps = json::array();
-  for (const PlannedStep& s : ex_.plan())
-    steps.push_back({{"action", s.action}, {"request", s.request}, {"cost", s.cost}, {"duration", s.duration}, {"running", s.running}});
+  json steps = plan_steps(ex_.plan());
   json running = nullptr;
-  if (std::optional<Action> a = ex_.running())
-    running = action_object(*a, a->start + std::max(options_.lease_min, options_.lease_factor * a->duration));
+  if (std::optional<Action> a = ex_.running()) running = action_object(*a, lease_end(*a));
+  json all = json::array();  // every robot's running action
+  for (const Action& a : ex_.running_actions()) all.push_back(action_object(a, lease_end(a)));
   // The decomposition, in the JSON of `chop plan --format json`, written by the executive.
-  return json_reply(200, {{"running", running}, {"steps", steps}, {"plans", json::parse(ex_.plan_json())}});
+  return json_reply(200, {{"running", running}, {"running_actions", all}, {"steps", steps}, {"plans", json::parse(ex_.plan_json())}});
 }
 
 Reply Service::schedule() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  Schedule s = ex_.schedule();
-  json rows = json::array();
-  for (const ScheduleRow& r : s.rows)
-    rows.push_back({{"request", r.request}, {"task", r.task}, {"category", r.category}, {"rank", r.rank},
-                    {"status", to_string(r.state)}, {"arrival", r.arrival}, {"start", time_or_null(r.start)},
-                    {"finish", time_or_null(r.finish)}, {"response", time_or_null(r.response)}, {"projected", r.projected},
-                    {"reason", r.reason}, {"actions", r.actions}, {"failures", r.failures}, {"preemptions", r.preemptions},
-                    {"deadline", time_or_null(r.deadline)}, {"met", r.met}, {"missed", r.missed},
-                    {"lateness", r.deadline >= 0 && r.finish >= 0 ? json(r.lateness) : json(nullptr)}});
-  json cats = json::array();
-  for (const auto& c : s.categories) cats.push_back({{"name", c.name}, {"rank", c.rank}, {"done", c.done}, {"total_response", c.total_response},
-                    {"missed", c.missed}, {"lateness", c.lateness}});
-  return json_reply(200, {{"policy", to_string(s.policy)}, {"rows", rows}, {"requests", s.requests}, {"done", s.done},
-                          {"impossible", s.impossible}, {"cancelled", s.cancelled}, {"unfinished", s.unfinished},
-                          {"total_response", s.total_response}, {"mean_response", s.mean_response},
-                          {"max_response", s.max_response}, {"makespan", s.makespan}, {"categories", cats},
-                          {"retired", s.retired}, {"deadlines", s.deadlines}, {"met", s.met}, {"missed", s.missed},
-                          {"total_lateness", s.total_lateness}});
+  return json_reply(200, schedule_object(ex_.schedule()));
+}
+
+Reply Service::robots() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return json_reply(200, robots_object(ex_, [this](const Action& a) { return lease_end(a); }));
 }
 
 Reply Service::health() const {
@@ -636,23 +663,29 @@ Reply Service::task_kinds() const {
 }
 
 std::optional<double> Service::expire_leases() {
+  std::optional<double> first_end;
+  bool failed_one = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::optional<Action> a = ex_.running();
-    if (!a) return std::nullopt;
-    const double lease = std::max(options_.lease_min, options_.lease_factor * a->duration);
-    const double end = a->start + lease;
-    if (now() < end) return end;
-    Op op;
-    op.kind = Op::Kind::FAILED;
-    op.id = a->id;
-    char why[96];
-    std::snprintf(why, sizeof why, "lease expired: not reported within %.3g s", lease);
-    op.why = why;
-    commit(op);
+    for (const Action& a : ex_.running_actions()) {
+      const double end = lease_end(a);
+      if (now() < end) {
+        first_end = first_end ? std::min(*first_end, end) : end;
+        continue;
+      }
+      Op op;
+      op.kind = Op::Kind::FAILED;
+      op.id = a.id;
+      op.robot = a.robot;
+      char why[96];
+      std::snprintf(why, sizeof why, "lease expired: not reported within %.3g s", end - a.start);
+      op.why = why;
+      commit(op);
+      failed_one = true;
+    }
   }
-  if (journal_.is_open()) journal_.sync_through(journal_.written());
-  return std::nullopt;
+  if (failed_one && journal_.is_open()) journal_.sync_through(journal_.written());
+  return first_end;
 }
 
 std::vector<std::pair<uint64_t, std::string>> Service::events_after(uint64_t seq, int wait_ms, bool& lost) {

@@ -82,8 +82,8 @@ public:
   // GET /events, which it streams itself.)
   std::optional<Reply> refusal(const Call& call, Permission p, bool allow_query_token) const;
 
-  // Fails the running action when its lease has run out (journaled). Returns the time
-  // its lease ends, if one is running.
+  // Fails each running action whose lease has run out (journaled). Returns the time the
+  // first lease still running ends, if any is.
   std::optional<double> expire_leases();
 
   // Events after `seq`, as SSE-ready JSON; waits up to `wait_ms` for one to come.
@@ -98,9 +98,10 @@ private:
   Reply axis(const Call& call) const;
   Reply submit(const Call& call);
   Reply cancel(uint32_t id, const Call& call);
-  Reply next_action();
-  Reply report(uint64_t action, bool ok, const Call& call);
-  Reply world(const Call& call);
+  Reply next_action(const Call& call, const Credential& who);
+  Reply report(uint64_t action, bool ok, const Call& call, const Credential& who);
+  Reply robots() const;
+  Reply world(const Call& call, const Credential& who);
   Reply list_requests() const;
   Reply get_request(uint32_t id) const;
   Reply plan() const;
@@ -111,7 +112,11 @@ private:
   void commit(Op& op);
   double now();
   std::optional<Reply> replayed_reply(const std::string& key) const;
-  void remember(const std::string& key, const Reply& reply);
+  void remember(const std::string& key, const Reply& reply, const std::string& robot);
+  // The robot whose action `action` is (running, or reported under `key`); "" if unknown.
+  std::string robot_of(uint64_t action, const std::string& key) const;
+  bool sole_robot() const { return ex_.robots().size() <= 1; }
+  double lease_end(const Action& a) const;
   Reply reply_for(const Op& op) const;  // what a call answered, rebuilt from its op
 
   Executive& ex_;
@@ -122,8 +127,13 @@ private:
   double last_time_ = 0;
   std::size_t replayed_ = 0;
   uint64_t events_seen_ = 0;
-  // Replies by idempotency key, oldest first out.
-  std::unordered_map<std::string, Reply> replies_;
+  // Replies by idempotency key, oldest first out, with the robot whose action a report
+  // was about (so that a retry is answered only to a credential that controls it).
+  struct Remembered {
+    Reply reply;
+    std::string robot;
+  };
+  std::unordered_map<std::string, Remembered> replies_;
   std::deque<std::string> reply_order_;
 
   std::mutex events_mutex_;
@@ -133,8 +143,6 @@ private:
   uint64_t subscription_ = 0;
 };
 
-// JSON of the public types, as the API gives them.
-std::string action_json(const Action& a, double lease_end);
 std::string error_json(const Diagnostic& d);
 
 }  // namespace chop::serve
