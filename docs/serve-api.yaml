@@ -12,7 +12,11 @@ info:
     token, or none, gets 401. Times are seconds on the server's clock, which goes on
     from the journal's last time across restarts. Calls that change state may carry an
     `Idempotency-Key` header: a retried call with the same key is answered 200 with
-    `Idempotent-Replayed: true` and not applied again. See docs/serve.md.
+    `Idempotent-Replayed: true` and not applied again. With several robots (the problem's
+    `(robot NAME)` atoms), each robot's worker names its robot in POST /actions/next, a
+    robot's credential claims and reports the actions of its own robot only (403 for
+    another's), and actions, requests, events, plan steps and schedule rows name their
+    robot; without robots every `robot` is null. See docs/serve.md.
 servers:
   - url: http://127.0.0.1:8080
   - url: https://127.0.0.1:8080
@@ -81,17 +85,25 @@ paths:
     post:
       summary: The action the robot must run now (the same one again while it runs)
       x-roles: [robot, admin]
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/NextFor"}
       responses:
         "200": {description: the action, leased until lease_end, content: {application/json: {schema: {$ref: "#/components/schemas/Action"}}}}
         "204": {description: nothing to do}
+        "400": {description: "a malformed body, or several robots and no \"robot\" (ROBOT_NEEDED)", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Forbidden"}
+        "403": {description: "the role may not claim actions (Forbidden, needs robot or admin), or a robot's credential asks for another robot (needs admin)", content: {application/json: {schema: {$ref: "#/components/schemas/Forbidden"}}}}
+        "404": {description: "no robot has this name (UNKNOWN_ROBOT); without robots, any name", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "415": {$ref: "#/components/responses/Error"}
   /actions/{id}/done:
     parameters:
       - {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
       - {$ref: "#/components/parameters/IdempotencyKey"}
     post:
-      summary: The action finished as planned
+      summary: The action finished as planned (with several robots, only its robot's credential or an admin may say so)
       x-roles: [robot, admin]
       responses:
         "200": {description: recorded, content: {application/json: {schema: {$ref: "#/components/schemas/Reported"}}}}
@@ -104,7 +116,7 @@ paths:
       - {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
       - {$ref: "#/components/parameters/IdempotencyKey"}
     post:
-      summary: The action failed; its effects do not hold, the changes do
+      summary: The action failed; its effects do not hold, the changes do (with several robots, its robot's credential or an admin)
       x-roles: [robot, admin]
       requestBody:
         required: false
@@ -137,6 +149,17 @@ paths:
         "403": {$ref: "#/components/responses/Forbidden"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+  /robots:
+    get:
+      summary: >
+        Each robot (the one implicit robot, named null, in a problem without robots): the
+        atoms of the world that name it (where it is, what it holds, what it can), its
+        running action and request, and its queue
+      x-roles: [caregiver, viewer, admin]
+      responses:
+        "200": {description: the robots, in the problem's order, content: {application/json: {schema: {$ref: "#/components/schemas/Robots"}}}}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /plan:
     get:
       summary: >
@@ -327,6 +350,49 @@ components:
             optional: the request should be done within this many seconds of its arrival. The
             deadline (arrival + within) is journaled; under --order optimal the robot orders each
             category by least lateness first; the schedule says met or missed.
+        robot: {type: string, minLength: 1, description: "optional, with several robots: only this robot may serve it (pinned; 404 for no such robot)"}
+    NextFor:
+      type: object
+      additionalProperties: false
+      properties:
+        robot: {type: string, minLength: 1, example: "r1", description: "the robot asking; needed with several robots, left out without robots"}
+    RobotName: {type: string, nullable: true, description: "a robot's name; null in a problem without robots"}
+    Robots:
+      type: object
+      required: [robots]
+      additionalProperties: false
+      properties:
+        robots:
+          type: array
+          items:
+            type: object
+            required: [name, atoms, running, request, queue, requests]
+            additionalProperties: false
+            properties:
+              name: {$ref: "#/components/schemas/RobotName"}
+              atoms:
+                type: array
+                items: {type: string, example: "(at r1 dock)"}
+                description: >-
+                  the atoms of the world with the robot's name among their arguments, the
+                  roster's (robot NAME) left out; while a move runs its deletions hold and not yet
+                  its additions, so the robot is at neither end
+              running:
+                nullable: true
+                allOf: [{$ref: "#/components/schemas/Action"}]
+              request: {type: integer, minimum: 0, nullable: true, description: the request of the running action}
+              queue:
+                type: array
+                description: the plan's next actions for this robot, after the running one
+                items:
+                  type: object
+                  required: [action, request, duration]
+                  additionalProperties: false
+                  properties:
+                    action: {type: string}
+                    request: {type: integer, minimum: 0}
+                    duration: {type: number}
+              requests: {type: array, items: {type: integer, minimum: 0}, description: the unfinished requests given to it}
     Submitted:
       type: object
       required: [id, status]
@@ -355,6 +421,9 @@ components:
         failures: {type: integer, minimum: 0}
         preemptions: {type: integer, minimum: 0}
         deadline: {$ref: "#/components/schemas/Time", description: "when it should be done by (arrival + within); null: no deadline"}
+        robot: {$ref: "#/components/schemas/RobotName", description: "the robot it is given to now, if any"}
+        robots: {type: array, items: {type: string}, description: the robots that ran its actions}
+        pinned: {$ref: "#/components/schemas/RobotName", description: "the only robot that may serve it, if submitted so"}
     RequestList:
       type: object
       required: [requests, retired]
@@ -376,6 +445,7 @@ components:
         duration: {type: number}
         start: {type: number}
         lease_end: {type: number, description: unreported by then, the server fails it and replans}
+        robot: {$ref: "#/components/schemas/RobotName", description: the robot that runs it}
     Reported:
       type: object
       required: [action, status]
@@ -404,12 +474,14 @@ components:
       properties: {status: {type: string, enum: [accepted]}}
     Plan:
       type: object
-      required: [running, steps, plans]
+      required: [running, running_actions, steps, plans]
       additionalProperties: false
       properties:
         running:
           nullable: true
           allOf: [{$ref: "#/components/schemas/Action"}]
+          description: the running action given out first (with one robot, its running action)
+        running_actions: {type: array, items: {$ref: "#/components/schemas/Action"}, description: every robot's running action, by robot}
         steps:
           type: array
           items:
@@ -422,6 +494,7 @@ components:
               cost: {type: number}
               duration: {type: number}
               running: {type: boolean}
+              robot: {$ref: "#/components/schemas/RobotName"}
         plans:
           description: >
             The decomposition of the current plan, one part per planner call that made it,
@@ -493,7 +566,7 @@ components:
       required: [policy, rows, requests, done, impossible, cancelled, unfinished, total_response, mean_response, max_response, makespan, categories, retired, deadlines, met, missed, total_lateness]
       additionalProperties: false
       properties:
-        policy: {type: string, enum: [priority, arrival, jshop2]}
+        policy: {type: string, enum: [priority, arrival, jshop2, quickest-finish, one-robot]}
         retired: {type: integer, minimum: 0, description: finished requests left out of rows; every total below counts them}
         rows:
           description: the working set (as GET /requests)
@@ -521,6 +594,8 @@ components:
               met: {type: boolean, description: done by its deadline}
               missed: {type: boolean, description: "done after its deadline, or open past it (forecast when projected)"}
               lateness: {$ref: "#/components/schemas/Time", description: finish minus deadline (negative when early); null without a deadline or a finish}
+              robot: {$ref: "#/components/schemas/RobotName", description: "the robot it is given to, while unfinished"}
+              robots: {type: array, items: {type: string}, description: the robots that worked on it}
         requests: {type: integer}
         done: {type: integer}
         impossible: {type: integer}
@@ -573,3 +648,4 @@ components:
         kind: {type: string, enum: [arrive, replan, preempt, start, finish, fail, change, done, impossible, cancel, note]}
         request: {type: integer}
         text: {type: string}
+        robot: {$ref: "#/components/schemas/RobotName", description: the robot concerned, if any}

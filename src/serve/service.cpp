@@ -573,8 +573,10 @@ Reply Service::report(uint64_t action, bool ok, const Call& call, const Credenti
     if (auto* r = std::get_if<Reply>(&body)) return *r;
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  // An action neither running nor reported under this key: the executive says so (404, 409).
   op.robot = robot_of(action, call.idempotency_key);
-  if (auto r = forbid_robot(who, op.robot, sole_robot())) return *r;
+  if (!op.robot.empty())
+    if (auto r = forbid_robot(who, op.robot, sole_robot())) return *r;
   if (auto r = replayed_reply(call.idempotency_key)) return *r;
   try {
     commit(op);

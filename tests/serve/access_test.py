@@ -16,8 +16,8 @@ import stat
 import subprocess
 import unittest
 
-from serve_support import (Contract, Server, SOURCE, TOOL, home_args, journal_lines, make_certificate, new_credential,
-                           tempdir)
+from serve_support import (Contract, Server, SOURCE, TOOL, carehome_args, home_args, journal_lines, make_certificate,
+                           new_credential, tempdir)
 
 CONTRACT = Contract()
 ROLES = ("robot", "caregiver", "viewer", "admin")
@@ -42,10 +42,39 @@ TABLE = [
     ("POST", "/world", (200, 200, 403, 200, 401, 401)),
     ("GET", "/plan", (403, 200, 200, 200, 401, 401)),
     ("GET", "/schedule", (403, 200, 200, 200, 401, 401)),
+    ("GET", "/robots", (403, 200, 200, 200, 401, 401)),
     ("GET", "/task-kinds", (403, 200, 200, 200, 401, 401)),
     ("GET", "/axis", (403, 200, 200, 200, 401, 401)),
     ("GET", "/events", (403, 200, 200, 200, 401, 401)),
 ]
+
+
+# With several robots (examples/carehome: r1, r2, r3), the calls about a robot's actions,
+# made about r1: by r1's credential, by r2's, by each other role, an unknown token, none.
+# "next r9" asks for a robot the problem does not have; "next" names none. docs/serve.md
+# has this table too.
+FLEET_COLUMNS = ("robot r1", "robot r2", "caregiver", "viewer", "admin", "unknown token", "no token")
+FLEET_TABLE = [
+    ("POST", "/actions/next", "r1", (200, 403, 403, 403, 200, 401, 401)),
+    ("POST", "/actions/next", "r9", (404, 404, 403, 403, 404, 401, 401)),
+    ("POST", "/actions/next", None, (400, 400, 403, 403, 400, 401, 401)),
+    ("POST", "/actions/{id}/done", "r1", (200, 403, 403, 403, 200, 401, 401)),
+    ("POST", "/actions/{id}/failed", "r1", (200, 403, 403, 403, 200, 401, 401)),
+    ("DELETE", "/requests/{id}", "r1", (403, 403, 200, 403, 200, 401, 401)),
+    ("POST", "/world", None, (200, 200, 200, 403, 200, 401, 401)),
+    ("GET", "/robots", None, (403, 403, 200, 200, 200, 401, 401)),
+]
+
+
+def fleet_markdown_table():
+    lines = ["| call | " + " | ".join(FLEET_COLUMNS) + " |", "| --- " * (len(FLEET_COLUMNS) + 1) + "|"]
+    for method, route, robot, statuses in FLEET_TABLE:
+        if route == "/actions/next":
+            about = f" (robot {robot})" if robot else " (no robot)"
+        else:
+            about = {"/actions/{id}/done": " (r1's)", "/actions/{id}/failed": " (r1's)", "/requests/{id}": " (pinned to r1)"}.get(route, "")
+        lines.append(f"| `{method} {route}`{about} | " + " | ".join(str(s) for s in statuses) + " |")
+    return "\n".join(lines)
 
 
 def roles_text(roles):
@@ -170,9 +199,11 @@ class RouteRoleTable(unittest.TestCase):
                 for status in set(expected):
                     self.assertIn(str(status), op["responses"], f"{method} {route} answers {status}")
 
-    def test_docs_show_the_table(self):
+    def test_docs_show_the_tables(self):
         with open(os.path.join(SOURCE, "docs", "serve.md")) as f:
-            self.assertIn(markdown_table(), f.read(), "docs/serve.md's route x role table (print it with markdown_table())")
+            text = f.read()
+        self.assertIn(markdown_table(), text, "docs/serve.md's route x role table (print it with markdown_table())")
+        self.assertIn(fleet_markdown_table(), text, "docs/serve.md's robot x credential table (print it with fleet_markdown_table())")
 
     def test_forbidden_names_the_roles_needed(self):
         status, _, reply = self.server.call("POST", "/actions/next", token=self.creds.token["viewer"])
@@ -219,6 +250,117 @@ class RouteRoleTable(unittest.TestCase):
             CONTRACT.check("GET", "/axis", status, reply)
             self.assertEqual(status, 400, bad)
             self.assertIn("expected ?end=SECONDS", reply["error"]["message"])
+
+
+class Fleet(unittest.TestCase):
+    """Several robots: a robot's credential claims, reports and cancels nothing of another robot."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempdir()
+        path = os.path.join(cls.dir, "tokens")
+        names = (("robot", "r1"), ("robot", "r2"), ("caregiver", "nurse"), ("viewer", "kiosk"), ("admin", "boss"))
+        cls.token = {f"{role} {name}" if role == "robot" else role: new_credential(path, role, name) for role, name in names}
+        cls.token["unknown token"] = secrets.token_hex(32)
+        cls.token["no token"] = None
+        cls.journal = os.path.join(cls.dir, "journal")
+        cls.server = Server(cls.dir, journal=cls.journal, tokens=path, problem=carehome_args())
+        cls.admin = cls.token["admin"]
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.stop()
+
+    def admin_call(self, method, path, body=None):
+        return self.server.call(method, path, body, token=self.admin)
+
+    def running_action(self, robot="r1"):
+        """An action of `robot` running: its id (a request pinned to it, if it has none)."""
+        for _ in range(3):
+            status, _, a = self.admin_call("POST", "/actions/next", {"robot": robot})
+            if status == 200:
+                self.assertEqual(a["robot"], robot)
+                return a["id"]
+            self.assertEqual(status, 204, a)
+            self.assertEqual(self.admin_call("POST", "/requests", {"task": "(switch_on tv)", "robot": robot})[0], 201)
+        self.fail(f"no action for {robot}")
+
+    def prepare(self, method, route, robot, token):
+        headers = {"Authorization": "Bearer " + token} if token else {}
+        if route == "/actions/next":
+            return route, {"robot": robot} if robot else None, headers
+        if route.startswith("/actions/{id}/"):
+            return route.replace("{id}", str(self.running_action(robot))), {"why": "the test says so"} if route.endswith("failed") else None, headers
+        if route == "/requests/{id}":
+            status, _, r = self.admin_call("POST", "/requests", {"task": "(switch_on radio)", "robot": robot})
+            self.assertEqual(status, 201, r)
+            return f"/requests/{r['id']}", None, headers
+        if route == "/world":
+            return route, {"add": ["(dirty hall)"]}, headers
+        return route, None, headers
+
+    def state(self):
+        return journal_lines(self.journal), self.admin_call("GET", "/robots")[2]
+
+    def test_every_robot_call_by_every_credential(self):
+        seen = []
+        for method, route, robot, expected in FLEET_TABLE:
+            row = []
+            for column, want in zip(FLEET_COLUMNS, expected):
+                with self.subTest(call=f"{method} {route} {robot}", credential=column):
+                    path, body, headers = self.prepare(method, route, robot, self.token[column])
+                    before = self.state()
+                    status, _, reply = self.server.call(method, path, body, token=None, headers=headers)
+                    row.append(status)
+                    CONTRACT.check(method, path, status, reply)
+                    self.assertEqual(status, want, f"{method} {path} {body} as {column}: {reply}")
+                    if status >= 400:
+                        self.assertEqual(self.state(), before, f"the refused {method} {path} as {column} changed something")
+                    if status == 403 and column == "robot r2" and route.startswith("/actions"):
+                        self.assertEqual(reply["needs"], ["admin"])
+                        self.assertIn("controls the robot 'r2' only; this call is about the robot 'r1'", reply["error"]["message"])
+            seen.append((method, route, robot, tuple(row)))
+        self.assertEqual(seen, FLEET_TABLE)
+
+    def test_the_messages_say_which_robot_to_name(self):
+        status, _, reply = self.server.call("POST", "/actions/next", token=self.token["robot r1"])
+        self.assertEqual(status, 400)
+        self.assertEqual(reply["error"]["message"], 'POST /actions/next: the problem has 3 robots (r1, r2, r3): say which; '
+                                                    'send {"robot": "r1"} to ask for r1\'s next action')
+        status, _, reply = self.server.call("POST", "/actions/next", {"robot": "r9"}, token=self.token["robot r1"])
+        self.assertEqual(status, 404)
+        self.assertIn("no robot is called 'r9' (the robots: r1, r2, r3)", reply["error"]["message"])
+        status, _, reply = self.server.call("POST", "/actions/next", {"robot": 1}, token=self.token["robot r1"])
+        self.assertEqual(status, 400)
+        self.assertIn('expected "robot" to be a robot\'s name', reply["error"]["message"])
+
+    def test_a_retry_of_another_robots_report_is_refused(self):
+        a = self.running_action("r1")
+        key = {"Idempotency-Key": f"done-{a}"}
+        r1, r2 = self.token["robot r1"], self.token["robot r2"]
+        self.assertEqual(self.server.call("POST", f"/actions/{a}/done", token=r1, headers=key)[0], 200)
+        status, headers, _ = self.server.call("POST", f"/actions/{a}/done", token=r1, headers=key)
+        self.assertEqual((status, headers.get("idempotent-replayed")), (200, "true"))
+        self.assertEqual(self.server.call("POST", f"/actions/{a}/done", token=r2, headers=key)[0], 403,
+                         "r2 gets no answer under r1's key")
+        self.assertEqual(self.server.call("POST", f"/actions/{a}/done", token=r1)[0], 409, "reported already")
+
+    def test_the_journal_names_the_robots_and_replays(self):
+        a = self.running_action("r2")
+        self.assertEqual(self.server.call("POST", f"/actions/{a}/done", token=self.token["robot r2"])[0], 200)
+        self.assertEqual(self.server.call("POST", "/world", {"add": ["(dirty room2)"]}, token=self.token["robot r2"])[0], 200)
+        lines = journal_lines(self.journal)
+        self.assertIn({"op": "next", "action": a, "robot": "r2"}, [{k: x[k] for k in ("op", "action", "robot") if k in x} for x in lines])
+        self.assertIn(("done", a, "r2"), [(x["op"], x.get("action"), x.get("robot")) for x in lines])
+        self.assertEqual(lines[-1]["robot"], "r2", "a robot's world change says whose sensors saw it")
+        robots = self.admin_call("GET", "/robots")[2]["robots"]
+        self.assertEqual([r["name"] for r in robots], ["r1", "r2", "r3"])
+        replay = subprocess.run([TOOL, "run", *carehome_args(), "--journal", self.journal, "--format", "json"], capture_output=True, text=True)
+        self.assertEqual(replay.returncode, 0, replay.stderr)
+        live = self.admin_call("GET", "/schedule")[2]["rows"]
+        replayed = json.loads(replay.stdout)["schedules"][0]["requests"]
+        keys = ("request", "task", "status", "start", "finish")
+        self.assertEqual([tuple(r[k] for k in keys) for r in replayed], [tuple(r[k] for k in keys) for r in live])
 
 
 class SoleRobot(unittest.TestCase):

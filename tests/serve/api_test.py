@@ -450,7 +450,7 @@ class PlanTree(ServeCase):
             if status == 204:
                 break
         run_to_idle(self.server)
-        self.assertEqual(self.call("GET", "/plan", expect=200)[2], {"running": None, "steps": [], "plans": []})
+        self.assertEqual(self.call("GET", "/plan", expect=200)[2], {"running": None, "running_actions": [], "steps": [], "plans": []})
 
 
 class RetiringWindow(unittest.TestCase):

@@ -13,6 +13,7 @@ import time
 SOURCE = os.environ.get("CHOP_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 TOOL = os.environ.get("CHOP_TOOL", os.path.join(SOURCE, "build", "release", "chop"))
 HOME = os.path.join(SOURCE, "examples", "home-dynamic")
+CAREHOME = os.path.join(SOURCE, "examples", "carehome")
 
 
 def home_args():
@@ -21,16 +22,24 @@ def home_args():
             "--durations", os.path.join(HOME, "home.durations")]
 
 
+def carehome_args():
+    """The care home: three robots, r1, r2 and r3."""
+    return [os.path.join(CAREHOME, "domain.jshop"), os.path.join(CAREHOME, "problem.jshop"),
+            "--priorities", os.path.join(CAREHOME, "carehome.priorities"),
+            "--durations", os.path.join(CAREHOME, "carehome.durations")]
+
+
 class Server:
     """A `chop serve` process on the home example. With `tokens` (a tokens file) and no
     `token_file`, calls need an explicit token; with `tls` (cert, key), it serves HTTPS and
-    the calls check its certificate against `cert`."""
+    the calls check its certificate against `cert`. `problem`: the files and options of
+    another example (carehome_args())."""
 
-    def __init__(self, workdir, journal=None, extra=(), token_file=None, tokens=None, tls=None):
+    def __init__(self, workdir, journal=None, extra=(), token_file=None, tokens=None, tls=None, problem=None):
         self.workdir = workdir
         self.journal = journal
         self.token_file = token_file or (None if tokens else os.path.join(workdir, "token"))
-        args = [TOOL, "serve", *home_args(), "--port", "0", *extra]
+        args = [TOOL, "serve", *(problem or home_args()), "--port", "0", *extra]
         if self.token_file:
             args += ["--token-file", self.token_file]
         if tokens:
