@@ -48,4 +48,7 @@ find_program(CHOP_CURL curl)
 if(CHOP_CURL)
   add_test(NAME serve.home_live COMMAND ${PROJECT_SOURCE_DIR}/examples/home-live/run.sh $<TARGET_FILE:chop_tool>)
   set_tests_properties(serve.home_live PROPERTIES TIMEOUT 300)
+  # examples/carehome-live: three robots' workers over HTTPS, curl with a caregiver's token.
+  add_test(NAME serve.carehome_live COMMAND ${PROJECT_SOURCE_DIR}/examples/carehome-live/run.sh $<TARGET_FILE:chop_tool>)
+  set_tests_properties(serve.carehome_live PROPERTIES TIMEOUT 300)
 endif()
