@@ -69,25 +69,28 @@ svg text{font:11px system-ui,sans-serif}
 <main>
 <section id="axis-section"><h2>Time axis</h2>
 <div class="legend"><span>● arrival</span><span>▭ waiting</span><span style="color:var(--emergency)">■ emergency</span><span style="color:var(--real-time)">■ real-time</span><span style="color:var(--daily)">■ daily</span><span>✕ failure</span><span>▼ preemption</span><span>| replan</span></div>
-<svg id="axis" width="100%" height="80" role="img" aria-label="time axis"></svg></section>
+<svg id="axis" width="100%" height="80" role="img" aria-label="time axis"></svg>
+<h2 id="lanes-title">Robots</h2>
+<svg id="lanes" width="100%" height="40" role="img" aria-label="one lane per robot"></svg></section>
 <section><h2>Queue</h2>
 <form id="add"><label>Task <select id="task-kind"></select></label>
 <label>Arguments <input id="task-args" placeholder="person1" size="14"></label>
 <button id="submit" type="submit">Add request</button></form>
 <div id="form-error"></div>
-<table id="queue"><thead><tr><th>#</th><th>Task</th><th>Category</th><th>Status</th><th>Arrival</th><th>Start</th><th>Finish</th><th></th></tr></thead><tbody></tbody></table></section>
+<table id="queue"><thead><tr><th>#</th><th>Task</th><th>Category</th><th>Status</th><th>Robot</th><th>Arrival</th><th>Start</th><th>Finish</th><th></th></tr></thead><tbody></tbody></table></section>
 <section><h2>Current plan</h2><div id="running"></div><div id="plan"></div>
 <h2>Events</h2><ul id="log"></ul></section>
 </main>
 <script>
 "use strict";
-const state = {requests: [], byId: {}, totals: null, kinds: [], plan: {steps: [], running: null, plans: []}, events: [], now: 0, actions: [], marks: []};
+const state = {requests: [], byId: {}, totals: null, kinds: [], plan: {steps: [], running: null, plans: []}, robots: [], events: [], now: 0, actions: [], marks: []};
 // Who is signed in (GET /me): what the role may not do is not shown.
 const me = {role: "", name: "", may: []};
 const may = what => me.may.includes(what);
 // The axis labels come from the server (GET /axis), by the rule of chop run's page.
 const ticks = {end: null, values: [], asked: null};
-const open = {};  // request -> the action running for it: {start, text}
+const open = {};  // robot ("" for the one robot of a problem without robots) -> its running action: {request, start, text}
+const robotKey = r => r === null || r === undefined ? "" : r;
 const el = id => document.getElementById(id);
 const esc = s => String(s).replace(/[&<>"']/g, c => ({"&":"&amp;","<":"&lt;",">":"&gt;","\"":"&quot;","'":"&#39;"}[c]));
 const fmt = t => t === null || t === undefined ? "" : Number(t).toFixed(1);
@@ -108,7 +111,8 @@ async function api(method, path, body) {
 const failure = r => r.json && r.json.error ? r.json.error.rendered : r.status ? "HTTP " + r.status : "no answer: " + r.reason;
 
 async function refresh() {
-  const [q, p, t] = await Promise.all([api("GET", "/requests"), api("GET", "/plan"), api("GET", "/schedule")]);
+  const [q, p, t, b] = await Promise.all([api("GET", "/requests"), api("GET", "/plan"), api("GET", "/schedule"), api("GET", "/robots")]);
+  if (b.status === 200) state.robots = b.json.robots;
   if (q.status === 200) {
     state.requests = q.json.requests;
     state.byId = Object.fromEntries(state.requests.map(r => [r.id, r]));
@@ -128,11 +132,12 @@ function onEvent(e) {
   if (state.events.length > 5000) state.events.shift();
   state.now = Math.max(state.now, e.time);
   const m = /^(start|finish|fail)\s+(\(.*?\))/.exec(e.text);
-  if (e.kind === "start") open[e.request] = {start: e.time, text: m ? m[2] : e.text};
-  if ((e.kind === "finish" || e.kind === "fail") && open[e.request]) {
-    const a = open[e.request];
-    state.actions.push({request: e.request, start: a.start, end: e.time, text: a.text, failed: e.kind === "fail"});
-    delete open[e.request];
+  const who = robotKey(e.robot);
+  if (e.kind === "start") open[who] = {request: e.request, start: e.time, text: m ? m[2] : e.text};
+  if ((e.kind === "finish" || e.kind === "fail") && open[who]) {
+    const a = open[who];
+    state.actions.push({robot: who, request: a.request, start: a.start, end: e.time, text: a.text, failed: e.kind === "fail"});
+    delete open[who];
   }
   if (["arrive", "preempt", "replan", "fail", "impossible", "cancel", "done"].includes(e.kind))
     state.marks.push({kind: e.kind, request: e.request, time: e.time});
@@ -182,7 +187,7 @@ function drawAxis() {
     return `<rect class="${cls}" data-request="${a.request}" x="${x(a.start)}" y="${y + 2}" width="${Math.max(1, x(a.end) - x(a.start))}" height="12" fill="${color(category(a.request))}" opacity="${a.failed ? 0.45 : 0.9}"><title>${esc(a.text)}</title></rect>`;
   };
   for (const a of state.actions) s += bar(a, "action");
-  for (const [r, a] of Object.entries(open)) s += bar({request: Number(r), start: a.start, end: Math.max(state.now, a.start + 0.1), text: a.text}, "action running");
+  for (const a of Object.values(open)) s += bar({request: a.request, start: a.start, end: Math.max(state.now, a.start + 0.1), text: a.text}, "action running");
   for (const m of state.marks) {
     const i = rowOf(m.request);
     if (i < 0 || i >= rows.length) continue;
@@ -191,6 +196,32 @@ function drawAxis() {
     if (m.kind === "preempt") s += `<text class="preemption" x="${x(m.time)}" y="${y + 2}" text-anchor="middle" fill="#ef6c00">▼</text>`;
   }
   svg.setAttribute("height", top + rows.length * rowH + 8);
+  svg.innerHTML = s;
+  drawLanes(x, end);
+}
+
+// One lane per robot: its actions in time, coloured by the category of the request each
+// served and labelled with that request's number.
+function drawLanes(x, end) {
+  const svg = el("lanes");
+  const names = state.robots.length ? state.robots.map(r => robotKey(r.name)) : [""];
+  const top = 4, laneH = 22;
+  let s = "";
+  for (const t of ticks.values.filter(t => t <= end))
+    s += `<line x1="${x(t)}" x2="${x(t)}" y1="${top}" y2="${top + names.length * laneH}" stroke="#eee"/>`;
+  const bar = (a, i, cls) => {
+    const y = top + i * laneH, w = Math.max(1, x(a.end) - x(a.start));
+    return `<rect class="${cls}" data-robot="${esc(a.robot)}" data-request="${a.request}" x="${x(a.start)}" y="${y + 2}" width="${w}" height="16" fill="${color(category(a.request))}" opacity="${a.failed ? 0.45 : 0.9}"><title>${esc(a.text)} for request ${a.request}</title></rect>` +
+      (w > 14 ? `<text class="lane-request" x="${x(a.start) + 2}" y="${y + 14}" fill="#fff">${a.request}</text>` : "");
+  };
+  names.forEach((name, i) => {
+    const y = top + i * laneH;
+    s += `<text class="lane" x="4" y="${y + 14}">${esc(name || "the robot")}</text>`;
+    for (const a of state.actions) if (a.robot === name) s += bar(a, i, "lane-action");
+    const run = open[name];
+    if (run) s += bar({robot: name, request: run.request, start: run.start, end: Math.max(state.now, run.start + 0.1), text: run.text}, i, "lane-action running");
+  });
+  svg.setAttribute("height", top + names.length * laneH + 4);
   svg.innerHTML = s;
 }
 
@@ -224,12 +255,15 @@ function draw() {
     <td>${r.id}</td><td>${esc(r.task)}${r.reason ? `<div class="reason">${esc(r.reason)}</div>` : ""}</td>
     <td>${r.category ? `<span class="cat" style="background:${color(r.category)}">${esc(r.category)}</span>` : ""}</td>
     <td class="status status-${r.status}">${r.status}${r.preemptions ? " (preempted " + r.preemptions + "×)" : ""}</td>
+    <td class="robot">${esc(r.robot || (r.robots || []).join(", "))}</td>
     <td>${fmt(r.arrival)}</td><td>${fmt(r.start)}</td><td>${fmt(r.finish)}</td>
     <td>${may("cancel") && (r.status === "waiting" || r.status === "running") ? `<button class="cancel" data-request="${r.id}">Cancel</button>` : ""}</td></tr>`).join("");
   // Redrawn only when it changed: a click on a cancel button must find the button it pressed.
   if (rows !== drawnQueue) { body.innerHTML = rows; drawnQueue = rows; }
-  const run = state.plan.running;
-  el("running").innerHTML = run ? `Running: <b>${esc(run.action)}</b> for request ${run.request}` : "The robot is idle.";
+  const runs = state.plan.running_actions || [];
+  const named = state.robots.length > 1 || (state.robots[0] && state.robots[0].name !== null);
+  el("running").innerHTML = !runs.length ? (named ? "The robots are idle." : "The robot is idle.")
+    : runs.map(a => `<div data-robot="${esc(robotKey(a.robot))}">${a.robot ? esc(a.robot) + ": " : ""}Running: <b>${esc(a.action)}</b> for request ${a.request}</div>`).join("");
   el("plan").innerHTML = (state.plan.plans || []).map((part, k) => planTree(part, k === 0)).join("");
   drawAxis();
 }

@@ -38,6 +38,12 @@ if(CHOP_NPM AND CHOP_NODE)
   set_tests_properties(serve.page PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_SCREENSHOT=${PROJECT_BINARY_DIR}/serve-page.png" SKIP_RETURN_CODE 77 TIMEOUT 300
     # Alone: Chromium beside the ROS tests' roscore on two cores made its waits time out.
     RUN_SERIAL TRUE)
+  # The page with three robots (examples/carehome): a lane per robot, the robot of each request.
+  add_test(NAME serve.fleet_page
+    COMMAND sh -c "${CHOP_NPM} ci --prefer-offline --no-audit --no-fund --loglevel=error && ${CHOP_NODE} fleet_page_test.js"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties(serve.fleet_page PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_FLEET_SCREENSHOT=${PROJECT_BINARY_DIR}/serve-fleet-page.png"
+    SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 else()
   add_test(NAME serve.page COMMAND sh -c "echo 'skipped: node and npm are needed'; test \"$CI\" != true && exit 77")
   set_tests_properties(serve.page PROPERTIES SKIP_RETURN_CODE 77)

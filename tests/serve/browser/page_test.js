@@ -5,77 +5,14 @@
 // page (the queue and the time axis, whose labels are round), cancel a request; then
 // sign out and in as a viewer, who sees no form and no cancel button. Keeps screenshots.
 "use strict";
-const { spawn, spawnSync } = require("node:child_process");
-const crypto = require("node:crypto");
 const fs = require("node:fs");
-const https = require("node:https");
 const os = require("node:os");
 const path = require("node:path");
-const readline = require("node:readline");
 const puppeteer = require("puppeteer-core");
+const { chromium, exampleArgs, makeCertificate, spkiHash, startServer, request } = require("./support.js");
 
-const source = process.env.CHOP_SOURCE_DIR || path.join(__dirname, "..", "..", "..");
-const tool = process.env.CHOP_TOOL || path.join(source, "build", "release", "chop");
-const chromium = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
 const shot = process.env.CHOP_SCREENSHOT || path.join(os.tmpdir(), "chop-serve-page.png");
 const endShot = path.join(os.tmpdir(), "chop-serve-page-end.png");
-const home = path.join(source, "examples", "home-dynamic");
-
-// A self-signed certificate for 127.0.0.1, made with the openssl tool.
-function makeCertificate(dir) {
-  const cert = path.join(dir, "cert.pem"), key = path.join(dir, "key.pem");
-  const r = spawnSync("openssl", ["req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
-    "-keyout", key, "-out", cert, "-days", "2", "-subj", "/CN=chop serve page test", "-addext", "subjectAltName=IP:127.0.0.1"]);
-  if (r.error || r.status !== 0) return null;
-  return { cert, key, pem: fs.readFileSync(cert) };
-}
-
-// Chromium trusts this certificate's key, and only it: the SHA-256 of its public key.
-function spkiHash(pem) {
-  const der = new crypto.X509Certificate(pem).publicKey.export({ type: "spki", format: "der" });
-  return crypto.createHash("sha256").update(der).digest("base64");
-}
-
-function newCredential(tokens, role, name) {
-  const r = spawnSync(tool, ["serve", "--new-credential", role, name, "--tokens", tokens], { encoding: "utf8" });
-  if (r.status !== 0) throw new Error("--new-credential " + role + ": " + r.stderr);
-  return r.stdout.trim();
-}
-
-function startServer(dir, tls) {
-  const tokens = path.join(dir, "tokens");
-  const token = { caregiver: newCredential(tokens, "caregiver", "nurse"), viewer: newCredential(tokens, "viewer", "hall"),
-    robot: newCredential(tokens, "robot", "r1") };
-  const args = ["serve", path.join(home, "domain.jshop"), path.join(home, "problem.jshop"),
-    "--priorities", path.join(home, "home.priorities"), "--durations", path.join(home, "home.durations"),
-    "--port", "0", "--tokens", tokens, "--journal", path.join(dir, "journal"), "--tls-cert", tls.cert, "--tls-key", tls.key];
-  const started = Date.now();  // about when the server's clock starts (robot time 0)
-  const proc = spawn(tool, args, { stdio: ["ignore", "pipe", "inherit"] });
-  return new Promise((resolve, reject) => {
-    const lines = readline.createInterface({ input: proc.stdout });
-    lines.on("line", line => {
-      const m = /listening on (https:\/\/127\.0\.0\.1:\d+)/.exec(line);
-      if (m) resolve({ proc, url: m[1], token, started });
-    });
-    proc.on("exit", code => reject(new Error("chop serve stopped with " + code)));
-  });
-}
-
-// One call over HTTPS, checking the server's certificate against the test's own.
-function request(url, method, token, body, ca) {
-  return new Promise((resolve, reject) => {
-    const data = body ? JSON.stringify(body) : "";
-    const headers = { Authorization: "Bearer " + token, "Content-Length": Buffer.byteLength(data) };
-    if (body) headers["Content-Type"] = "application/json";
-    const req = https.request(url, { method, headers, ca }, res => {
-      let text = "";
-      res.on("data", d => { text += d; });
-      res.on("end", () => resolve({ status: res.statusCode, json: text ? JSON.parse(text) : null }));
-    });
-    req.on("error", reject);
-    req.end(data);
-  });
-}
 
 // Empty when the labels are round: from 0, in equal steps of 1, 2 or 5 times a power of ten.
 function roundTicksProblem(ticks) {
@@ -100,7 +37,7 @@ async function main() {
     console.log("skipped: the openssl tool is missing");
     process.exit(process.env.CI === "true" ? 1 : 77);
   }
-  const server = await startServer(dir, tls);
+  const server = await startServer(dir, tls, exampleArgs("home-dynamic", "home.priorities", "home.durations"));
   // The robot's calls with the robot's token; the caregiver's with the caregiver's.
   const api = (method, route, body, role = "caregiver") => request(server.url + route, method, server.token[role], body, tls.pem);
   const robotApi = (method, route) => api(method, route, undefined, "robot");
