@@ -9,8 +9,12 @@
 //  --ca FILE, every call goes over HTTPS, the server's certificate checked against FILE;
 //  5. POST /requests from one client, one new connection each (over HTTPS, a TLS
 //     handshake each).
+// With --only fleet --robots r1,r2,r3 (the server on examples/carehome: serve_bench.sh with
+// CHOP_BENCH_FLEET=1): 1. with the care home's tasks, then the time from done to the
+// robot's next action with each robot's worker on a thread of its own, all at once.
 // Every loop is bounded in count and time; only 127.0.0.1 is used.
-//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory] [--flush-probe DIR] [--ca FILE]
+//   serve_bench PORT TOKEN_FILE SERVER_PID [--requests N] [--rate R] [--memory-requests N] [--only memory|fleet] [--robots A,B,C]
+//               [--flush-probe DIR] [--ca FILE]
 #include <fcntl.h>
 #include <httplib.h>
 #include <unistd.h>
@@ -34,7 +38,11 @@ struct Setup {
   std::string token;
   int pid = 0;
   std::string ca;  // HTTPS, with this CA file; empty: HTTP
+  std::vector<std::string> tasks = {"(open_tv tv)", "(send_water person1)"};  // submitted by turns
+  std::vector<std::string> robots;  // --robots: the fleet's workers
 };
+
+std::string task_body(const Setup& s, int i) { return "{\"task\": \"" + s.tasks[static_cast<std::size_t>(i) % s.tasks.size()] + "\"}"; }
 
 // A client of the server, over HTTPS when the setup has a CA file (the certificate is
 // checked against it, never waved through).
@@ -91,7 +99,6 @@ void flush_probe(const std::string& dir, int lines) {
               percentile(lat, 0.99), percentile(lat, 1.0));
 }
 
-const char* const TASKS[] = {"(open_tv tv)", "(send_water person1)"};
 
 // 16 clients, each sending its share of `rate` requests/s for `count` requests in all.
 std::vector<double> submit_load(const Setup& s, int clients, int count, double rate, int& errors) {
@@ -110,7 +117,7 @@ std::vector<double> submit_load(const Setup& s, int clients, int count, double r
         auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((i + static_cast<double>(c) / clients) * interval));
         std::this_thread::sleep_until(due);
         auto t = Clock::now();
-        std::string body = std::string("{\"task\": \"") + TASKS[(i + c) % 2] + "\"}";
+        std::string body = task_body(s, i + c);
         auto r = cli.Post("/requests", auth(s), body, "application/json");
         lat[static_cast<std::size_t>(c)].push_back(ms_since(t));
         if (!r || r->status != 201) ++errs;
@@ -140,12 +147,12 @@ void done_to_next(const Setup& s, int open, int rounds) {
   cli.set_keep_alive(true);
   cli.set_tcp_nodelay(true);
   drain(cli, s, 1'000'000);
-  for (int i = 0; i < open; ++i) cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[i % 2] + "\"}", "application/json");
+  for (int i = 0; i < open; ++i) cli.Post("/requests", auth(s), task_body(s, i), "application/json");
   std::vector<double> lat;
   auto a = cli.Post("/actions/next", auth(s), "", "application/json");
   for (int i = 0; i < rounds && a; ++i) {
     if (a->status != 200) {  // every open request finished: more
-      for (int j = 0; j < open; ++j) cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[j % 2] + "\"}", "application/json");
+      for (int j = 0; j < open; ++j) cli.Post("/requests", auth(s), task_body(s, j), "application/json");
       a = cli.Post("/actions/next", auth(s), "", "application/json");
       continue;
     }
@@ -161,6 +168,58 @@ void done_to_next(const Setup& s, int open, int rounds) {
   std::printf("(open requests at the end: %s)\n", unfinished.substr(0, unfinished.find_first_of(",}")).c_str());
   std::printf("done -> next action, %d open requests: %zu samples, p50 %.3f ms, p99 %.3f ms, max %.3f ms\n", open, lat.size(),
               percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0));
+}
+
+// Each robot's worker on a thread of its own, all at once: claims its robot's next action,
+// reports it done, and times from the done's reply to the next action's (or 204's). The
+// main thread keeps about `open` requests open.
+void fleet_done_to_next(const Setup& s, int open, int rounds) {
+  std::atomic<int> working{static_cast<int>(s.robots.size())};
+  std::vector<std::vector<double>> lat(s.robots.size());
+  std::vector<int> idle(s.robots.size(), 0);
+  std::vector<std::thread> workers;
+  for (std::size_t r = 0; r < s.robots.size(); ++r)
+    workers.emplace_back([&, r] {
+      httplib::Client cli = client(s);
+      cli.set_keep_alive(true);
+      cli.set_tcp_nodelay(true);
+      const std::string ask = "{\"robot\": \"" + s.robots[r] + "\"}";
+      auto a = cli.Post("/actions/next", auth(s), ask, "application/json");
+      auto deadline = Clock::now() + std::chrono::seconds(120);
+      while (a && static_cast<int>(lat[r].size()) < rounds && Clock::now() < deadline) {
+        if (a->status != 200) {
+          ++idle[r];
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+          a = cli.Post("/actions/next", auth(s), ask, "application/json");
+          continue;
+        }
+        auto id = a->body.substr(a->body.find("\"id\":") + 5);
+        cli.Post("/actions/" + id.substr(0, id.find_first_of(",}")) + "/done", auth(s), "", "application/json");
+        auto t = Clock::now();
+        a = cli.Post("/actions/next", auth(s), ask, "application/json");
+        lat[r].push_back(ms_since(t));
+      }
+      --working;
+    });
+  httplib::Client cli = client(s);
+  cli.set_keep_alive(true);
+  int submitted = 0;
+  while (working > 0) {
+    auto sched = cli.Get("/schedule", auth(s));
+    int unfinished = 0;
+    if (sched) unfinished = std::atoi(sched->body.substr(sched->body.rfind("\"unfinished\":") + 13, 8).c_str());
+    for (int i = unfinished; i < open; ++i) cli.Post("/requests", auth(s), task_body(s, submitted++), "application/json");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (auto& w : workers) w.join();
+  std::vector<double> all;
+  for (std::size_t r = 0; r < s.robots.size(); ++r) {
+    std::printf("  %s: %zu samples, p50 %.3f ms, p99 %.3f ms (%d times nothing to do)\n", s.robots[r].c_str(), lat[r].size(), percentile(lat[r], 0.5),
+                percentile(lat[r], 0.99), idle[r]);
+    all.insert(all.end(), lat[r].begin(), lat[r].end());
+  }
+  std::printf("done -> next action, %zu robots at once, about %d open requests (%d submitted): %zu samples, p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+              s.robots.size(), open, submitted, all.size(), percentile(all, 0.5), percentile(all, 0.99), percentile(all, 1.0));
 }
 
 // A total of the /schedule reply: "retired": 12 -> "12".
@@ -183,7 +242,7 @@ void new_connections(const Setup& s, int count) {
     cli.set_keep_alive(false);
     cli.set_tcp_nodelay(true);
     auto t = Clock::now();
-    auto r = cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[i % 2] + "\"}", "application/json");
+    auto r = cli.Post("/requests", auth(s), task_body(s, i), "application/json");
     lat.push_back(ms_since(t));
     if (!r || r->status != 201) ++errors;
   }
@@ -229,6 +288,25 @@ void load_tests(const Setup& s, int requests, double rate) {
   new_connections(s, 300);
 }
 
+void load_tests_fleet(const Setup& s, int requests, double rate) {
+  int errors = 0;
+  auto t0 = Clock::now();
+  auto lat = submit_load(s, 16, requests, rate, errors);
+  double secs = ms_since(t0) / 1000;
+  std::printf("POST /requests, 16 clients, %zu requests in %.2f s (%.0f/s): p50 %.3f ms, p99 %.3f ms, max %.3f ms, %d errors\n", lat.size(),
+              secs, static_cast<double>(lat.size()) / secs, percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0), errors);
+  // The requests just submitted are cancelled: the fleet's done -> next is measured with a
+  // queue of the size a care home has, not thousands.
+  httplib::Client cli = client(s);
+  cli.set_keep_alive(true);
+  auto list = cli.Get("/requests", auth(s));
+  for (std::size_t at = list ? list->body.find("\"id\":") : std::string::npos; at != std::string::npos; at = list->body.find("\"id\":", at + 5)) {
+    const std::string id = list->body.substr(at + 5, list->body.find_first_of(",}", at + 5) - at - 5);
+    cli.Delete("/requests/" + id, auth(s));
+  }
+  fleet_done_to_next(s, 20, 100);
+}
+
 // Requests submitted and run to done, in batches of 100, as a robot would: each action
 // claimed and reported done.
 void memory(const Setup& s, int memory_requests) {
@@ -243,7 +321,7 @@ void memory(const Setup& s, int memory_requests) {
   for (int tenth = 1; tenth <= 10; ++tenth) {
     const int mark = memory_requests / 10 * tenth;
     for (; submitted < mark; submitted += 100) {
-      for (int i = 0; i < 100; ++i) cli.Post("/requests", auth(s), std::string("{\"task\": \"") + TASKS[i % 2] + "\"}", "application/json");
+      for (int i = 0; i < 100; ++i) cli.Post("/requests", auth(s), task_body(s, i), "application/json");
       actions += drain(cli, s, 100'000);
     }
     const long rss = rss_kib(s.pid);  // before asking for the totals, whose reply takes memory of its own
@@ -270,20 +348,34 @@ int main(int argc, char** argv) {
   s.pid = std::atoi(argv[3]);
   int requests = 10'000, memory_requests = 100'000;
   double rate = 1000;
-  bool only_memory = false;
+  bool only_memory = false, only_fleet = false;
   std::string probe_dir;
   for (int i = 4; i + 1 < argc; i += 2) {
     std::string k = argv[i];
     if (k == "--requests") requests = std::atoi(argv[i + 1]);
     if (k == "--rate") rate = std::atof(argv[i + 1]);
     if (k == "--memory-requests") memory_requests = std::atoi(argv[i + 1]);
-    if (k == "--only") only_memory = std::string(argv[i + 1]) == "memory";
+    if (k == "--only") only_memory = std::string(argv[i + 1]) == "memory", only_fleet = std::string(argv[i + 1]) == "fleet";
+    if (k == "--robots")
+      for (std::string rest = argv[i + 1]; !rest.empty();) {
+        s.robots.push_back(rest.substr(0, rest.find(',')));
+        rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
+      }
     if (k == "--flush-probe") probe_dir = argv[i + 1];
     if (k == "--ca") s.ca = argv[i + 1];
   }
   if (!probe_dir.empty()) flush_probe(probe_dir, 300);
   std::printf("over %s\n", s.ca.empty() ? "HTTP" : "HTTPS (the server's certificate checked against the CA file)");
   std::printf("server RSS at start: %ld KiB\n", rss_kib(s.pid));
+  if (only_fleet) {
+    if (s.robots.empty()) {
+      std::fprintf(stderr, "serve_bench: --only fleet needs --robots A,B,...\n");
+      return 2;
+    }
+    s.tasks = {"(switch_on tv)", "(switch_on radio)"};
+    load_tests_fleet(s, requests, rate);
+    return 0;
+  }
   if (!only_memory) load_tests(s, requests, rate);
   memory(s, memory_requests);
   return 0;

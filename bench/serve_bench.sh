@@ -5,11 +5,20 @@
 # CHOP_BENCH_JOURNAL=0: no journal. CHOP_BENCH_TLS=1: over HTTPS, with a certificate made
 # here with the openssl tool (the bench checks it). CHOP_BENCH_SERVE_ARGS: more options for
 # chop serve (say "--keep-finished 0", to see memory grow without the retiring window).
+# CHOP_BENCH_FLEET=1: the server on examples/carehome (three robots) and the bench's fleet
+# figures (--only fleet --robots r1,r2,r3).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build/release}"
 shift || true
 home="$root/examples/home-dynamic"
+files=("$home/domain.jshop" "$home/problem.jshop" --priorities "$home/home.priorities" --durations "$home/home.durations")
+fleet=()
+if [ "${CHOP_BENCH_FLEET:-0}" = 1 ]; then
+  care="$root/examples/carehome"
+  files=("$care/domain.jshop" "$care/problem.jshop" --priorities "$care/carehome.priorities" --durations "$care/carehome.durations")
+  fleet=(--only fleet --robots r1,r2,r3)
+fi
 work="$(mktemp -d)"
 tls=()
 bench_tls=()
@@ -19,12 +28,12 @@ if [ "${CHOP_BENCH_TLS:-0}" = 1 ]; then
   tls=(--tls-cert "$work/cert.pem" --tls-key "$work/key.pem")
   bench_tls=(--ca "$work/cert.pem")
 fi
-"$build/chop" serve "$home/domain.jshop" "$home/problem.jshop" --priorities "$home/home.priorities" --durations "$home/home.durations" \
+"$build/chop" serve "${files[@]}" \
   --port 0 $([ "${CHOP_BENCH_JOURNAL:-1}" = 0 ] || echo --journal "$work/journal") --token-file "$work/token" "${tls[@]}" ${CHOP_BENCH_SERVE_ARGS:-} > "$work/out" &
 pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
 for _ in $(seq 100); do grep -q listening "$work/out" 2>/dev/null && break; sleep 0.05; done
 port="$(sed -n 's/.*127\.0\.0\.1:\([0-9]*\).*/\1/p' "$work/out" | head -1)"
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-"$build/bench/serve_bench" "$port" "$work/token" "$pid" --flush-probe "$work" "${bench_tls[@]}" "$@"
+"$build/bench/serve_bench" "$port" "$work/token" "$pid" --flush-probe "$work" "${bench_tls[@]}" "${fleet[@]}" "$@"
 [ -f "$work/journal" ] && echo "journal: $(wc -l < "$work/journal") lines, $(du -k "$work/journal" | cut -f1) KiB" || echo "no journal"
