@@ -217,7 +217,6 @@ std::string error_json(const Diagnostic& d) {
   return dump({{"error", {{"message", d.message}, {"file", d.file}, {"line", d.line}, {"column", d.column}, {"rendered", d.rendered}}}});
 }
 
-
 Service::Service(Executive& ex, ServiceOptions options) : ex_(ex), options_(std::move(options)) {
   clock_ = [this] { return ex_.now(); };
   subscription_ = ex_.subscribe([this](const Event& e) {

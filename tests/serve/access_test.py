@@ -14,6 +14,7 @@ import secrets
 import socket
 import stat
 import subprocess
+import time
 import unittest
 
 from serve_support import (Contract, Server, SOURCE, TOOL, carehome_args, home_args, journal_lines, make_certificate,
@@ -363,7 +364,44 @@ class Fleet(unittest.TestCase):
         self.assertEqual([tuple(r[k] for k in keys) for r in replayed], [tuple(r[k] for k in keys) for r in live])
 
 
+class FleetLeases(unittest.TestCase):
+    def test_each_robot_has_its_own_lease(self):
+        d = tempdir()
+        path = os.path.join(d, "tokens")
+        token = {r: new_credential(path, "robot", r) for r in ("r2", "r3")}
+        journal = os.path.join(d, "journal")
+        s = Server(d, journal=journal, tokens=path, problem=carehome_args(), extra=["--lease-min", "1.0", "--lease-factor", "0"])
+        try:
+            status, _, mine = s.call("POST", "/actions/next", {"robot": "r2"}, token=token["r2"])
+            self.assertEqual(status, 200, mine)
+            status, _, theirs = s.call("POST", "/actions/next", {"robot": "r3"}, token=token["r3"])
+            self.assertEqual(status, 200, theirs)
+            self.assertEqual(s.call("POST", f"/actions/{theirs['id']}/done", token=token["r3"])[0], 200, "r3 reports in time")
+            time.sleep(1.6)  # r2 never reports: its lease (1 s) runs out
+            failed = [x for x in journal_lines(journal) if x["op"] == "failed"]
+            self.assertEqual([(x["action"], x["robot"]) for x in failed], [(mine["id"], "r2")], "only r2's action is failed by the server")
+            self.assertIn("lease expired", failed[0]["why"])
+            self.assertEqual(s.call("POST", f"/actions/{mine['id']}/done", token=token["r2"])[0], 409, "r2's late report")
+        finally:
+            s.stop()
+
+
 class SoleRobot(unittest.TestCase):
+    def test_robots_names_the_one_robot_null(self):
+        d = tempdir()
+        s = Server(d)
+        try:
+            status, _, a = s.call("POST", "/actions/next")
+            self.assertEqual((status, a["robot"]), (200, None))
+            status, _, reply = s.call("GET", "/robots")
+            CONTRACT.check("GET", "/robots", status, reply)
+            self.assertEqual(len(reply["robots"]), 1)
+            robot = reply["robots"][0]
+            self.assertEqual((robot["name"], robot["atoms"], robot["running"]["id"], robot["request"]), (None, [], a["id"], a["request"]))
+            self.assertEqual(s.call("POST", "/actions/next", {"robot": "r1"})[0], 404, "a problem without robots has no robot 'r1'")
+        finally:
+            s.stop()
+
     def test_any_robot_credential_controls_the_sole_robot_and_the_token_file_is_an_admin(self):
         d = tempdir()
         creds = Credentials(d, robot_name="r9")  # the problem names no r9: with one robot, the name does not matter

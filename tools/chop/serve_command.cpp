@@ -81,8 +81,9 @@ Command serve_command() {
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->footer(
         "Routes: POST/GET /requests, GET/DELETE /requests/{id}, POST /actions/next, POST /actions/{id}/done|failed,\n"
-        "POST /world, GET /plan, GET /schedule, GET /task-kinds, GET /events (server-sent events), GET /axis, GET /me,\n"
-        "GET /health, GET / (live page), POST /login, POST /logout.\n"
+        "POST /world, GET /plan, GET /schedule, GET /robots, GET /task-kinds, GET /events (server-sent events), GET /axis,\n"
+        "GET /me, GET /health, GET / (live page), POST /login, POST /logout. With several robots (the problem's (robot NAME)\n"
+        "atoms), POST /actions/next names one ({\"robot\": \"r1\"}) and a robot's token controls only its own robot.\n"
         "Every route but GET /health needs 'Authorization: Bearer TOKEN'; a token's role (robot, caregiver, viewer, admin) says\n"
         "which routes it may call (403 otherwise). Without --tls-cert/--tls-key, an address other than loopback gets a warning:\n"
         "tokens travel in clear. Contract: docs/serve-api.yaml; details: docs/serve.md.\n"
