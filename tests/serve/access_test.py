@@ -335,6 +335,26 @@ class Fleet(unittest.TestCase):
         self.assertEqual(status, 400)
         self.assertIn('expected "robot" to be a robot\'s name', reply["error"]["message"])
 
+    def test_events_name_their_robot(self):
+        a = self.running_action("r1")
+        conn = self.server.connection(timeout=10)
+        try:
+            conn.request("GET", "/events?after=0", headers={"Authorization": "Bearer " + self.token["viewer"]})
+            r = conn.getresponse()
+            self.assertEqual(r.status, 200)
+            starts = []
+            while not any(e["text"].startswith("start ") and e["robot"] == "r1" for e in starts):
+                line = r.readline().decode()
+                if line.startswith("data: "):
+                    e = json.loads(line[6:])
+                    CONTRACT.jsonschema.validate(e, dict(CONTRACT.components["schemas"]["Event"], components=CONTRACT.components))
+                    if e["kind"] == "start":
+                        starts.append(e)
+        finally:
+            conn.close()
+        self.assertTrue(all(e["robot"] in ("r1", "r2", "r3") for e in starts), starts)
+        self.assertIn("start (!", next(e["text"] for e in starts if e["robot"] == "r1"), f"action {a}")
+
     def test_a_retry_of_another_robots_report_is_refused(self):
         a = self.running_action("r1")
         key = {"Idempotency-Key": f"done-{a}"}
