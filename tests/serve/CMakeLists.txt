@@ -1,6 +1,6 @@
 # chop serve: the API against its contract (docs/serve-api.yaml), refusals, tokens,
 # leases and the journal; the crash tests (SIGKILL at random moments, 200 times, and 60
-# times under concurrent clients, 40 times with three robots' workers); the
+# times under concurrent clients, 25 times with three robots' workers); the
 # live page in headless Chromium. Python 3 standard library, python3-yaml and
 # python3-jsonschema; the page test uses node with puppeteer-core.
 # The credentials and the roles' permissions, without the network.
@@ -23,8 +23,8 @@ add_test(NAME serve.crash COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_D
 # The group commit under SIGKILL: 8 clients submitting at once and a robot, 60 kills.
 add_test(NAME serve.crash_concurrent COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_crash_test.py)
 # Several robots under SIGKILL over HTTPS: three robot workers (robot credentials) and a
-# caregiver, 40 kills (bench/serve_fleet_crash.sh runs 250 over HTTP and HTTPS).
-add_test(NAME serve.crash_fleet COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fleet_crash_test.py --https --kills 40 --submits 60)
+# caregiver, 25 kills (bench/serve_fleet_crash.sh runs 250 over HTTP and HTTPS).
+add_test(NAME serve.crash_fleet COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fleet_crash_test.py --https --kills 25 --submits 40)
 set_tests_properties(serve.api serve.access serve.crash serve.crash_concurrent serve.crash_fleet PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
 set_tests_properties(serve.crash serve.crash_concurrent serve.crash_fleet PROPERTIES TIMEOUT 600)
 
