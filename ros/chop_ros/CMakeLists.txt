@@ -1,4 +1,4 @@
-# chop_ros: the node (src/), the home example's skill server and launch file, and the
+# chop_ros: the node (src/), the examples' skill server and launch files, and the
 # rostest tests, registered with CTest.
 cmake_minimum_required(VERSION 3.25)
 project(chop_ros CXX)
@@ -56,7 +56,7 @@ exec env \"${chop_ros_env_lines}\" \"$@\"
 " FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 if(CHOP_BUILD_TESTS)
-  foreach(t IN ITEMS order failure missing_server cancel malformed)
+  foreach(t IN ITEMS order failure missing_server cancel malformed fleet fleet_missing_server)
     add_test(NAME ros.${t}
       COMMAND ${CMAKE_COMMAND} -E env ${chop_ros_env} ${CMAKE_CURRENT_SOURCE_DIR}/test/run_rostest.sh
               ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.test)
@@ -64,4 +64,8 @@ if(CHOP_BUILD_TESTS)
     # ROS tests off each other on a loaded machine.
     set_tests_properties(ros.${t} PROPERTIES RESOURCE_LOCK chop_ros TIMEOUT 180)
   endforeach()
+  # Parameters that do not fit the problem: roslaunch (its own master) and the node's exit.
+  add_test(NAME ros.bad_parameters
+    COMMAND ${CMAKE_COMMAND} -E env ${chop_ros_env} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_bad_parameters.py)
+  set_tests_properties(ros.bad_parameters PROPERTIES TIMEOUT 180)
 endif()

@@ -151,7 +151,7 @@ class FilesTest(unittest.TestCase):
 
     def test_chop_holds_the_tool_the_service_the_man_pages_and_the_docs(self):
         files = self.contents("chop")
-        expected = {"/usr/bin/chop", "/etc/chop/serve.toml", "/lib/systemd/system/chop-serve.service",
+        expected = {"/usr/bin/chop", "/usr/libexec/chop/chop-serve", "/etc/chop/serve.toml", "/lib/systemd/system/chop-serve.service",
                     "/usr/share/man/man1/chop.1.gz", "/usr/share/doc/chop/copyright", "/usr/share/doc/chop/changelog.gz",
                     "/usr/share/doc/chop/README.md", "/usr/share/doc/chop/docs/serve.md",
                     "/usr/share/doc/chop/examples/home/domain.jshop"}

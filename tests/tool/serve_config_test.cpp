@@ -21,10 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using chop::tool::Command;
 
-// The tool as main.cpp builds it.
+// The server program as serve_main.cpp builds it (`chop serve` runs it, serve_launcher.h).
 struct Tool {
   CLI::App app{"chop"};
-  std::vector<Command> commands = chop::tool::all_commands();
+  std::vector<Command> commands = {chop::tool::serve_command()};
 
   Tool() {
     app.require_subcommand(1);

@@ -1,5 +1,6 @@
 // chop serve: the executive, live, behind an HTTP/1.1 server (src/serve). Built on the
-// public executive API (chop/executive.h) alone.
+// public executive API (chop/executive.h) alone, into the server program chop-serve
+// (serve_main.cpp), which `chop serve` runs (serve_launcher.h).
 #include <cstdio>
 #include <memory>
 
@@ -30,7 +31,7 @@ Command serve_command() {
   auto a = std::make_shared<ServeArgs>();
   Command c;
   c.add = [a](CLI::App& app) {
-    a->app = app.add_subcommand("serve", "Run the executive live behind an HTTP server: requests from people, actions to the robot's skills, a live page");
+    a->app = app.add_subcommand("serve", SERVE_SUMMARY);
     // Required, but for --new-credential. The positionals are checked once everything is
     // parsed (below): CLI11 keeps the last words of a command line for required
     // positionals, which would take NAME from --new-credential ROLE NAME.
