@@ -20,6 +20,7 @@ add_library(chop_serve STATIC
   credentials.cpp
   access.cpp
   tls.cpp
+  views.cpp
   service.cpp
   page.cpp
   server.cpp)

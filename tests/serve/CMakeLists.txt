@@ -1,6 +1,6 @@
 # chop serve: the API against its contract (docs/serve-api.yaml), refusals, tokens,
 # leases and the journal; the crash tests (SIGKILL at random moments, 200 times, and 60
-# times under concurrent clients); the
+# times under concurrent clients, 25 times with three robots' workers); the
 # live page in headless Chromium. Python 3 standard library, python3-yaml and
 # python3-jsonschema; the page test uses node with puppeteer-core.
 # The credentials and the roles' permissions, without the network.
@@ -22,8 +22,11 @@ add_test(NAME serve.access COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 add_test(NAME serve.crash COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/crash_test.py --https)
 # The group commit under SIGKILL: 8 clients submitting at once and a robot, 60 kills.
 add_test(NAME serve.crash_concurrent COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_crash_test.py)
-set_tests_properties(serve.api serve.access serve.crash serve.crash_concurrent PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
-set_tests_properties(serve.crash serve.crash_concurrent PROPERTIES TIMEOUT 600)
+# Several robots under SIGKILL over HTTPS: three robot workers (robot credentials) and a
+# caregiver, 25 kills (bench/serve_fleet_crash.sh runs 250 over HTTP and HTTPS).
+add_test(NAME serve.crash_fleet COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fleet_crash_test.py --https --kills 25 --submits 40)
+set_tests_properties(serve.api serve.access serve.crash serve.crash_concurrent serve.crash_fleet PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV}" SKIP_RETURN_CODE 77)
+set_tests_properties(serve.crash serve.crash_concurrent serve.crash_fleet PROPERTIES TIMEOUT 600)
 
 # The live page in headless Chromium (puppeteer-core from tests/serve/browser/package-lock.json).
 find_program(CHOP_NPM npm)
@@ -35,6 +38,12 @@ if(CHOP_NPM AND CHOP_NODE)
   set_tests_properties(serve.page PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_SCREENSHOT=${PROJECT_BINARY_DIR}/serve-page.png" SKIP_RETURN_CODE 77 TIMEOUT 300
     # Alone: Chromium beside the ROS tests' roscore on two cores made its waits time out.
     RUN_SERIAL TRUE)
+  # The page with three robots (examples/carehome): a lane per robot, the robot of each request.
+  add_test(NAME serve.fleet_page
+    COMMAND sh -c "${CHOP_NPM} ci --prefer-offline --no-audit --no-fund --loglevel=error && ${CHOP_NODE} fleet_page_test.js"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties(serve.fleet_page PROPERTIES ENVIRONMENT "${CHOP_SERVE_TEST_ENV};CHOP_FLEET_SCREENSHOT=${PROJECT_BINARY_DIR}/serve-fleet-page.png"
+    SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 else()
   chop_add_skip_test(serve.page "node and npm are needed for the live page test")
 endif()
@@ -44,8 +53,12 @@ find_program(CHOP_CURL curl)
 if(CHOP_CURL)
   add_test(NAME serve.home_live COMMAND ${PROJECT_SOURCE_DIR}/examples/home-live/run.sh $<TARGET_FILE:chop_tool>)
   set_tests_properties(serve.home_live PROPERTIES TIMEOUT 300)
+  # examples/carehome-live: three robots' workers over HTTPS, curl with a caregiver's token.
+  add_test(NAME serve.carehome_live COMMAND ${PROJECT_SOURCE_DIR}/examples/carehome-live/run.sh $<TARGET_FILE:chop_tool>)
+  set_tests_properties(serve.carehome_live PROPERTIES TIMEOUT 300)
 else()
   chop_add_skip_test(serve.home_live "curl is needed for the home-live example")
+  chop_add_skip_test(serve.carehome_live "curl is needed for the carehome-live example")
 endif()
 
 # Durability proved: chop serve under an LD_PRELOAD shim that logs the journal's writes,
