@@ -220,6 +220,8 @@ const char* status_name(chop::Status s) {
     case chop::Status::TIME_LIMIT: return "time_limit";
     case chop::Status::NODE_LIMIT: return "node_limit";
     case chop::Status::DEPTH_LIMIT: return "depth_limit";
+    case chop::Status::INCOMPLETE: return "incomplete";
+    case chop::Status::MEMORY_LIMIT: return "memory_limit";
   }
   return "complete";
 }
@@ -535,7 +537,7 @@ class StateError(Exception):
       .def("__str__", [](const chop::Diagnostic& d) { return d.rendered; });
 
   py::class_<PyResult>(m, "Result",
-                       "What Session.plan returns: plans, status ('complete', 'time_limit', 'node_limit', 'depth_limit'), stats; "
+                       "What Session.plan returns: plans, status ('complete', 'time_limit', 'node_limit', 'depth_limit', 'incomplete', 'memory_limit'), stats; "
                        "with priorities, the schedules. str() is the text `chop plan` prints.")
       .def_property_readonly("plans", [](const PyResult& r) { return r.plans; })
       .def_property_readonly("status", [](const PyResult& r) { return status_name(r.status); })

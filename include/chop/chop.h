@@ -60,9 +60,13 @@ struct PlanOptions {
   Toggle prune_task_repeats = Toggle::AUTO; // with it: a task met again, same state, inside its own decomposition
   Toggle prune_unreachable = Toggle::AUTO;  // skip branches that can never complete
   Search search = Search::AUTO;             // ITERATIVE_DEEPENING: depth bound 64, doubling
+  // Stop (MEMORY_LIMIT) once the process's resident memory passes this; 0: none.
+  uint64_t memory_limit_bytes = 0;
 };
 
-enum class Status { COMPLETE, TIME_LIMIT, NODE_LIMIT, DEPTH_LIMIT };
+// INCOMPLETE: no plan was found, but a rule that can lose plans cut part of the search
+// (Stats::task_repeats_pruned, scope_limited), so that is no proof that none exists.
+enum class Status { COMPLETE, TIME_LIMIT, NODE_LIMIT, DEPTH_LIMIT, INCOMPLETE, MEMORY_LIMIT };
 
 struct TreeNode {
   std::string task;    // e.g. "(send_water person1)" or "(!move dock kitchen)"
@@ -95,6 +99,7 @@ struct Stats {
   double seconds = 0;
   uint64_t pruned = 0, bound_improvements = 0;  // optimize_cost: branches cut by the bound; plans kept
   uint64_t loops_pruned = 0, unreachable_pruned = 0, iterations = 0;  // search additions
+  uint64_t task_repeats_pruned = 0, scope_limited = 0, researches = 0;  // what can lose plans (docs/search.md)
 };
 
 struct PlanResult {

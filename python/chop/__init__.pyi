@@ -90,7 +90,7 @@ class TaskSchedule:
 
 class Result:
     plans: list[Plan]
-    status: str  # "complete", "time_limit", "node_limit", "depth_limit"
+    status: str  # "complete", "time_limit", "node_limit", "depth_limit", "incomplete", "memory_limit"
     stats: Stats
     optimal: bool
     schedule: Optional[TaskSchedule]

@@ -80,6 +80,7 @@ search::SearchLimits search_limits(const PlanOptions& options) {
   limits.time_limit_seconds = options.time_limit_seconds;
   limits.node_limit = options.node_limit;
   limits.max_depth = options.max_depth;
+  limits.memory_limit_bytes = options.memory_limit_bytes;
   limits.optimize_cost = options.optimize_cost;
   limits.compat = options.compat == Compat::JSHOP2 ? search::Compat::JSHOP2 : search::Compat::CHOP;
   using Toggle = PlanOptions::Toggle;
@@ -102,6 +103,9 @@ PlanResult to_public(const lang::Model& model, const search::SearchResult& r) {
   out.stats.loops_pruned = r.stats.loops_pruned;
   out.stats.unreachable_pruned = r.stats.unreachable_pruned;
   out.stats.iterations = r.stats.iterations;
+  out.stats.task_repeats_pruned = r.stats.task_repeats_pruned;
+  out.stats.scope_limited = r.stats.scope_limited;
+  out.stats.researches = r.stats.researches;
   out.optimal = r.optimal;
   return out;
 }

@@ -490,6 +490,8 @@ std::optional<search::Plan> Executive::plan_tasks(const std::vector<TermId>& ato
     case search::SearchStatus::NODE_LIMIT: why = "the search gave up at its node limit (" + std::to_string(res.stats.nodes) + " nodes)"; break;
     case search::SearchStatus::TIME_LIMIT: why = "the search gave up at its time limit"; break;
     case search::SearchStatus::DEPTH_LIMIT: why = "the search gave up at its depth limit"; break;
+    case search::SearchStatus::MEMORY_LIMIT: why = "the search gave up at its memory limit"; break;
+    case search::SearchStatus::INCOMPLETE: why = "no decomposition found, but the search pruned with rules that can lose plans (docs/search.md)"; break;
     case search::SearchStatus::COMPLETE: why = "no decomposition exists from the current state (" + std::to_string(res.stats.nodes) + " search nodes)"; break;
   }
   return std::nullopt;

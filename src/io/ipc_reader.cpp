@@ -34,7 +34,7 @@ std::string folded(std::string_view s) {
 
 class IpcReader {
 public:
-  IpcReader(const diag::SourceRef& file, lang::TermStore& terms) : file_(file), terms_(terms), text_(file->text()) {}
+  explicit IpcReader(const diag::SourceRef& file) : file_(file), text_(file->text()) {}
 
   search::IpcPlan read() {
     search::IpcPlan plan;
@@ -78,7 +78,7 @@ public:
         if (tokens[k].text == "->") arrow = k;
       if (!in_decompositions) {
         if (arrow != tokens.size()) bad(tokens[arrow], "an argument of the action ('->' only after the 'root' line)");
-        line.task = term(tokens, 1, tokens.size(), true);
+        line.words = words(tokens, 1, tokens.size());
         plan.actions.push_back(std::move(line));
         continue;
       }
@@ -86,8 +86,8 @@ public:
       if (arrow == 1) bad(tokens[1], "a task name");
       if (arrow + 1 >= tokens.size()) bad_at(end, "a method name after '->'");
       line.primitive = false;
-      line.task = term(tokens, 1, arrow, false);
-      line.method = folded(tokens[arrow + 1].text);
+      line.words = words(tokens, 1, arrow);
+      line.method = words(tokens, arrow + 1, arrow + 2).front();
       for (std::size_t k = arrow + 2; k < tokens.size(); ++k) line.children.push_back(number(tokens[k], "a subtask id"));
       plan.decompositions.push_back(std::move(line));
     }
@@ -108,17 +108,14 @@ private:
     if (ec != std::errc() || p != t.text.data() + t.text.size()) bad(t, what);
     return v;
   }
-  lang::TermId term(const std::vector<Token>& tokens, std::size_t first, std::size_t last, bool action) {
-    std::vector<lang::TermId> items;
-    std::string name = folded(tokens[first].text);
-    if (action) name = "!" + name;
-    items.push_back(terms_.symbol(terms_.symbols().intern(name)));
-    for (std::size_t k = first + 1; k < last; ++k) items.push_back(terms_.symbol(terms_.symbols().intern(folded(tokens[k].text))));
-    return terms_.list(items);
+  // Names are kept as written: the check compares them with the domain's spellings.
+  std::vector<search::IpcWord> words(const std::vector<Token>& tokens, std::size_t first, std::size_t last) const {
+    std::vector<search::IpcWord> out;
+    for (std::size_t k = first; k < last; ++k) out.push_back(search::IpcWord{std::string(tokens[k].text), pos(tokens[k])});
+    return out;
   }
 
   diag::SourceRef file_;
-  lang::TermStore& terms_;
   std::string_view text_;
 };
 
@@ -137,6 +134,6 @@ bool is_ipc_plan(std::string_view text) {
   return false;
 }
 
-search::IpcPlan read_ipc_plan(const diag::SourceRef& file, lang::TermStore& terms) { return IpcReader(file, terms).read(); }
+search::IpcPlan read_ipc_plan(const diag::SourceRef& file) { return IpcReader(file).read(); }
 
 }  // namespace chop::io

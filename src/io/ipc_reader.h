@@ -6,7 +6,6 @@
 #include <string_view>
 
 #include "diag/diagnostic.h"
-#include "lang/terms.h"
 #include "search/decomposition_check.h"
 
 namespace chop::io {
@@ -14,8 +13,8 @@ namespace chop::io {
 // Whether the text holds a plan in this format (a line that is `==>`).
 bool is_ipc_plan(std::string_view text);
 
-// Throws diag::InputError at the first malformed line. Action names become operator
-// names ("!name"), as the HDDL reader names them.
-search::IpcPlan read_ipc_plan(const diag::SourceRef& file, lang::TermStore& terms);
+// Throws diag::InputError at the first malformed line. Names are kept as written;
+// search::check_decomposition resolves them against the model.
+search::IpcPlan read_ipc_plan(const diag::SourceRef& file);
 
 }  // namespace chop::io

@@ -55,6 +55,8 @@ const char* status_name(search::SearchStatus s) {
     case search::SearchStatus::TIME_LIMIT: return "time_limit";
     case search::SearchStatus::NODE_LIMIT: return "node_limit";
     case search::SearchStatus::DEPTH_LIMIT: return "depth_limit";
+    case search::SearchStatus::INCOMPLETE: return "incomplete";
+    case search::SearchStatus::MEMORY_LIMIT: return "memory_limit";
   }
   return "complete";
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -98,7 +99,9 @@ private:
   }
 
   // ---- names ---------------------------------------------------------------------------
-  SymbolId intern(const NodeRef& n) { return terms_.symbols().intern(n.folded()); }
+  // As written: the symbol table matches names case-insensitively (HDDL's rule) and
+  // keeps the first spelling, which every output prints.
+  SymbolId intern(const NodeRef& n) { return terms_.symbols().intern(n.text()); }
   SymbolId name(const NodeRef& n, const char* what) {
     if (!is_plain_name(n)) expected(n, what);
     return intern(n);
@@ -123,6 +126,17 @@ private:
     if (!declaring_types_ && !type_known(t)) fail(n, "unknown type '" + text_of(t) + "'");
     return {t};
   }
+  // `-type` written without the space, as one competition domain has it
+  // (Ultralight-Cockpit's `?c -HeadingCondition`): the competition's parser reads the
+  // '-' apart, as the type's marker. Returns the type, or nothing for any other node.
+  std::optional<std::vector<SymbolId>> attached_type(const NodeRef& n) {
+    if (!n.is_symbol()) return std::nullopt;
+    const std::string_view t = n.text();
+    if (t.size() < 2 || t[0] != '-' || !std::isalpha(static_cast<unsigned char>(t[1]))) return std::nullopt;
+    SymbolId type = terms_.symbols().intern(t.substr(1));
+    if (!type_known(type)) fail(n, "unknown type '" + text_of(type) + "'");
+    return std::vector<SymbolId>{type};
+  }
   // Reads `a b - t c d - u e`: untyped members are objects.
   std::vector<Typed> typed_list(const NodeRef& n, bool variables, const char* what) {
     std::vector<Typed> out;
@@ -130,6 +144,12 @@ private:
     auto items = list_of(n, std::string("a list of ") + what);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const NodeRef& it = items[i];
+      if (auto attached = attached_type(it)) {
+        if (untyped_from == out.size()) fail(it, std::string("expected ") + (variables ? "a variable" : "a name") + " before '-', found '-'");
+        for (std::size_t k = untyped_from; k < out.size(); ++k) out[k].types = *attached;
+        untyped_from = out.size();
+        continue;
+      }
       if (it.is_symbol("-")) {
         if (untyped_from == out.size()) fail(it, std::string("expected ") + (variables ? "a variable" : "a name") + " before '-', found '-'");
         if (i + 1 >= items.size()) missing(n, "a type after '-'");
@@ -700,18 +720,29 @@ private:
       declaration_nodes_.emplace(p, parts[0]);
     }
   }
-  // Counts `?a ?b - t` after a declaration's name, checking the types.
-  std::size_t typed_args(const NodeRef& decl, const std::vector<NodeRef>& parts) {
-    std::size_t count = 0;
+  // Counts `?a ?b - t` after a declaration's name, checking the types; `types_out`
+  // gets each argument's types (object when untyped).
+  std::size_t typed_args(const NodeRef& decl, const std::vector<NodeRef>& parts, std::vector<std::vector<SymbolId>>* types_out = nullptr) {
+    std::vector<std::vector<SymbolId>> types;
+    std::size_t untyped_from = 0;
     for (std::size_t k = 1; k < parts.size(); ++k) {
+      if (auto attached = attached_type(parts[k])) {
+        for (std::size_t j = untyped_from; j < types.size(); ++j) types[j] = *attached;
+        untyped_from = types.size();
+        continue;
+      }
       if (parts[k].is_symbol("-")) {
         if (k + 1 >= parts.size()) missing(decl, "a type after '-'");
-        type_ref(parts[++k]);
+        auto t = type_ref(parts[++k]);
+        for (std::size_t j = untyped_from; j < types.size(); ++j) types[j] = t;
+        untyped_from = types.size();
         continue;
       }
       if (!is_variable(parts[k])) expected(parts[k], "a variable '?name'");
-      ++count;
+      types.push_back({object_type()});
     }
+    const std::size_t count = types.size();
+    if (types_out) *types_out = std::move(types);
     return count;
   }
   void tasks(const std::vector<NodeRef>& items) {
@@ -720,7 +751,7 @@ private:
       if (parts.empty()) expected(items[i], "a task '(name ?args...)'");
       SymbolId t = name(parts[0], "a task name");
       if (info_.task_arity.count(t)) fail(parts[0], "task '" + text_of(t) + "' is declared twice");
-      info_.task_arity[t] = static_cast<uint32_t>(typed_args(items[i], parts));
+      info_.task_arity[t] = static_cast<uint32_t>(typed_args(items[i], parts, &info_.parameter_types[t]));
     }
   }
 
@@ -735,8 +766,9 @@ private:
       if (!key.is_symbol(":parameters")) fail(key, "expected ':parameters', found keyword '" + std::string(key.text()) + "'");
       std::vector<NodeRef> decl{parts[1]};  // typed_args reads from the second member
       for (const auto& p : list_of(value, "a parameter list '(?x - type ...)'")) decl.push_back(p);
-      arity = typed_args(value, decl);
+      arity = typed_args(value, decl, &info_.parameter_types[t]);
     }
+    info_.parameter_types[t];  // no :parameters: none
     info_.task_arity[t] = static_cast<uint32_t>(arity);
     declaration_nodes_.emplace(t, parts[1]);
   }
@@ -761,9 +793,12 @@ private:
     }
     std::vector<TermId> head{terms_.symbol(op.name)};
     std::vector<uint32_t> head_vars;
+    auto& types = info_.parameter_types[op.name];
+    types.clear();
     for (auto& [v, t] : params) {
       head.push_back(terms_.var(v));
       head_vars.push_back(v);
+      types.push_back(t.types);
     }
     op.head = terms_.list(head);
     op.arity = static_cast<uint32_t>(params.size());
@@ -909,8 +944,12 @@ private:
     std::vector<Expr> conjuncts;
     if (pre) append_conjuncts(expr(*pre), conjuncts);
     if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
+    const diag::SourcePos pre_pos = pre ? pre->pos() : n.pos();
+    std::vector<Expr> written = conjuncts;
     pull_up_static_preconditions(b.tasks, conjuncts);
-    b.pre = typed_precondition(params, head_vars, std::move(conjuncts), subtask_vars, pre ? pre->pos() : n.pos());
+    b.pre = typed_precondition(params, head_vars, std::move(conjuncts), subtask_vars, pre_pos);
+    info_.method_preconditions.resize(model_.domain.methods.size());
+    info_.method_preconditions.push_back(typed_precondition(params, head_vars, std::move(written), subtask_vars, pre_pos));
     m.branches.push_back(std::move(b));
     vars_ = nullptr;
     auto& d = model_.domain;
@@ -944,8 +983,11 @@ private:
     std::vector<Expr> conjuncts;
     if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
     b.pre = typed_precondition(params, {}, std::move(conjuncts), subtask_vars, params_node.pos());
+    info_.method_preconditions.resize(d.methods.size());
+    info_.method_preconditions.push_back(b.pre);
     m.branches.push_back(std::move(b));
     info_.task_arity[top] = 0;
+    info_.parameter_types[top];
     d.methods_by_name[top].push_back(static_cast<uint32_t>(d.methods.size()));
     d.methods.push_back(std::move(m));
     TaskTree root;
@@ -1203,7 +1245,10 @@ void HddlBuilder::problem(const sexpr::Tree& tree) {
 
 }  // namespace
 
-void build_hddl_domain(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { HddlBuilder(model, sink).domain(tree); }
+void build_hddl_domain(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) {
+  model.terms->symbols().set_case_insensitive();
+  HddlBuilder(model, sink).domain(tree);
+}
 void build_hddl_problem(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { HddlBuilder(model, sink).problem(tree); }
 
 }  // namespace chop::lang

@@ -135,6 +135,14 @@ struct HddlInfo {
   std::unordered_map<SymbolId, uint32_t> predicate_arity;
   std::unordered_map<SymbolId, uint32_t> task_arity;        // compound tasks of :tasks
   std::unordered_map<SymbolId, SymbolId> action_symbol;     // action name -> operator name "!name"
+  // Compound task or operator ("!name") -> the types of each parameter, as declared
+  // (several for an `either`): what a plan's arguments are checked against.
+  std::unordered_map<SymbolId, std::vector<std::vector<SymbolId>>> parameter_types;
+  // By method index: the method's precondition and constraints as written, with its
+  // parameters' type tests, without the atoms the search pulls up from its subtasks.
+  // A plan's check reads this one: HDDL lets it hold anywhere before the method's
+  // first action, where a pulled-up action precondition need not.
+  std::vector<Precondition> method_preconditions;
 };
 
 enum class Language : uint8_t { JSHOP2, HDDL };

@@ -150,7 +150,68 @@ uint64_t SymbolTable::key_of(std::string_view name, uint64_t hash) {
   return hash | kLongTag << 56;
 }
 
+namespace {
+bool has_upper(std::string_view s) {
+  for (char c : s)
+    if (c >= 'A' && c <= 'Z') return true;
+  return false;
+}
+std::string lower_cased(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+bool equal_folded(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool SymbolTable::same_name(std::string_view stored, std::string_view name) const { return fold_ ? equal_folded(stored, name) : stored == name; }
+
+void SymbolTable::set_case_insensitive() {
+  if (fold_) return;
+  fold_ = true;
+  if (!slots_.empty()) rebuild(slots_.size());
+}
+
+// Case-insensitive mode: the slot's key and hash are those of the lower-cased name
+// (a short name's key holds its bytes, so those are folded too); the name is kept as
+// written.
+SymbolId SymbolTable::intern_folding(std::string_view name) {
+  if (!has_upper(name)) return intern(name, hash(name));
+  const std::string folded = lower_cased(name);
+  if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
+  const uint64_t h = hash(folded);
+  const uint64_t key = key_of(folded, h);
+  std::size_t n = slots_.size();
+  for (std::size_t i = first_slot(h, n);; i = i + 1 == n ? 0 : i + 1) {
+    Slot& slot = slots_[i];
+    if (slot.id1 == 0) {
+      auto id = static_cast<SymbolId>(names_.size());
+      names_.push_back(name);
+      slot = {key, id + 1};
+      return id;
+    }
+    if (matches(slot, key, name)) return slot.id1 - 1;
+  }
+}
+
+SymbolId SymbolTable::find_folding(std::string_view name) const {
+  if (!has_upper(name)) return find(name, hash(name));
+  const std::string folded = lower_cased(name);
+  return find(folded, hash(folded));
+}
+
 SymbolId SymbolTable::intern(std::string_view name, uint64_t h) {
+  if (fold_ && has_upper(name)) return intern_folding(name);
   if (slots_.empty() || too_full(names_.size() + 1, slots_.size())) rebuild(slots_.empty() ? 256 : slots_.size() * 2);
   const uint64_t key = key_of(name, h);
   std::size_t n = slots_.size();
@@ -181,7 +242,9 @@ void SymbolTable::rebuild(std::size_t slot_count) {
   MappedArray<Slot> fresh;
   fresh.resize_zeroed(slot_count);
   for (std::size_t id = 0; id < names_.size(); ++id) {
-    const std::string& name = names_[id];
+    const std::string& written = names_[id];
+    const std::string folded = fold_ && has_upper(written) ? lower_cased(written) : std::string();
+    const std::string_view name = folded.empty() ? std::string_view(written) : std::string_view(folded);
     uint64_t h = hash(name);
     std::size_t i = first_slot(h, slot_count);
     while (fresh[i].id1 != 0)

@@ -41,13 +41,21 @@ private:
 
 class SymbolTable {
 public:
-  SymbolId intern(std::string_view name) { return intern(name, hash(name)); }
+  SymbolId intern(std::string_view name) { return fold_ ? intern_folding(name) : intern(name, hash(name)); }
   // As intern(), with `hash` = hash(name) already computed by the caller.
   SymbolId intern(std::string_view name, uint64_t hash);
   // Returns UINT32_MAX when the name was never interned.
-  SymbolId find(std::string_view name) const { return find(name, hash(name)); }
+  SymbolId find(std::string_view name) const { return fold_ ? find_folding(name) : find(name, hash(name)); }
   SymbolId find(std::string_view name, uint64_t hash) const;
+  // The name as first interned (in case-insensitive mode, as first written).
   const std::string& name(SymbolId id) const { return names_[id]; }
+  // HDDL's names are case-insensitive, as PDDL's are, yet a plan must name them as the
+  // files write them (the competition's verifier compares them exactly). From this call
+  // on, a name matches every spelling that differs from it in letter case only, and
+  // keeps the spelling it was first interned with. JSHOP2 models never call it (their
+  // reader folds names to lower case itself, and user function names keep their case).
+  void set_case_insensitive();
+  bool case_insensitive() const { return fold_; }
   std::size_t size() const { return names_.size(); }
   // Forgets every symbol from `size` on (see TermStore::truncate).
   void truncate(std::size_t size);
@@ -74,11 +82,15 @@ private:
   static constexpr uint64_t kLongTag = 0xFF;
   static uint64_t key_of(std::string_view name, uint64_t hash);
   bool matches(const Slot& slot, uint64_t key, std::string_view name) const {
-    return slot.key == key && (key >> 56 != kLongTag || names_[slot.id1 - 1] == name);
+    return slot.key == key && (key >> 56 != kLongTag || same_name(names_[slot.id1 - 1], name));
   }
+  bool same_name(std::string_view stored, std::string_view name) const;
   void rebuild(std::size_t slot_count);
+  SymbolId intern_folding(std::string_view name);
+  SymbolId find_folding(std::string_view name) const;
   NameList names_;
   MappedArray<Slot> slots_;
+  bool fold_ = false;  // set_case_insensitive(): keys are of the lower-cased names
 };
 
 enum class TermKind : uint8_t {

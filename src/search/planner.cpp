@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "lang/printer.h"
+#include "search/completeness.h"
+#include "search/memory_use.h"
 
 namespace chop::search {
 
@@ -180,7 +182,7 @@ struct NodeKeyHash {
 };
 
 // The keys of loop detection: open addressing in one array (linear probing, at most
-// half full), so that a search that has seen millions of nodes frees them in one go
+// three quarters full), so that a search that has seen millions of nodes frees them in one go
 // when it ends (a node-per-key set took seconds to free after a long search, which
 // overran --time-limit) and a lookup touches one cache line. The all-zero key marks an
 // empty slot; a real key that happens to be zero is kept aside in `has_zero_`.
@@ -189,7 +191,7 @@ public:
   // Adds `k`; false if it was there already.
   bool insert(const NodeKey& k) {
     if (is_zero(k)) return !std::exchange(has_zero_, true);
-    if ((size_ + 1) * 2 > slots_.size()) grow();
+    if (too_full(size_ + 1)) grow();
     std::size_t i = slot_of(k);
     for (; !is_zero(slots_[i]); i = (i + 1) & mask_)
       if (slots_[i] == k) return false;
@@ -219,8 +221,14 @@ public:
     slots_[i] = NodeKey{};
     --size_;
   }
+  // The bytes the table the next insert would grow into takes (0 if it would not grow):
+  // the old table is freed once its keys have moved, so growing costs this much more.
+  std::size_t growth_bytes() const { return too_full(size_ + 1) ? (slots_.empty() ? 1024 : slots_.size() * 2) * sizeof(NodeKey) : 0; }
 
 private:
+  // At most three quarters full: a key costs 21 to 43 bytes, and a probe for a key not
+  // there (most are new) scans a few slots of one or two cache lines.
+  bool too_full(std::size_t keys) const { return keys * 4 > slots_.size() * 3; }
   static bool is_zero(const NodeKey& k) { return k.a == 0 && k.b == 0; }
   std::size_t slot_of(const NodeKey& k) const { return static_cast<std::size_t>(k.a ^ (k.b >> 7)) & mask_; }
   void grow() {
@@ -353,6 +361,7 @@ private:
   bool keep_cheapest(uint32_t part);
   double bound() const;
   bool out_of_time();
+  bool over_memory();
 
   const lang::Model& model_;
   const lang::Domain& domain_;
@@ -376,6 +385,8 @@ private:
   std::vector<PlanStep> steps_;
   double cost_ = 0.0;
   Clock::time_point start_ = Clock::now();
+  Clock::time_point next_memory_check_ = start_;
+  bool hddl_ = model_.domain.language == lang::Language::HDDL;
   bool depth_cut_ = false;
   uint64_t plans_this_part_ = 0;
   Plan streamed_;  // the last plan found, when plans are not kept
@@ -410,6 +421,12 @@ private:
   state::BigVector<NodeKey> path_;  // per stack depth: the key its node put on on_path_
   KeySet on_path_;
   bool repeats_on_path(uint32_t scope);
+  // Whether the key table, about to double, would take the process past its memory
+  // limit: the search stops before, not after (a doubling would overshoot it by half).
+  [[gnu::noinline]] bool keys_would_pass_memory_limit() const {
+    const std::size_t more = on_path_.growth_bytes();
+    return more != 0 && resident_bytes() + more > limits_.memory_limit_bytes;
+  }
   NodeKey network_key() const;
   Saved& saved_at_top() {
     if (saved_.size() < stack_.size()) saved_.resize(stack_.size());
@@ -581,6 +598,14 @@ void Search::list_candidates(const Frame& f) {
 bool Search::out_of_time() {
   if (limits_.time_limit_seconds <= 0) return false;
   return std::chrono::duration<double>(Clock::now() - start_).count() > limits_.time_limit_seconds;
+}
+
+// Every few milliseconds, whether the process has passed its memory limit.
+bool Search::over_memory() {
+  const auto now = Clock::now();
+  if (now < next_memory_check_) return false;
+  next_memory_check_ = now + std::chrono::milliseconds(5);
+  return resident_bytes() > limits_.memory_limit_bytes;
 }
 
 bool Search::start_pre(Frame& f, const Precondition& pre, uint32_t nvars) {
@@ -873,9 +898,15 @@ bool Search::search_loop(uint32_t part) {
   while (!stack_.empty()) {
     // The clock is read every 256 steps (a step is well under a microsecond to a few
     // microseconds): often enough that the limit holds to a few milliseconds.
-    if ((++ticks & 255) == 0 && out_of_time()) {
-      result_.status = SearchStatus::TIME_LIMIT;
-      return false;
+    if ((++ticks & 255) == 0) {
+      if (out_of_time()) {
+        result_.status = SearchStatus::TIME_LIMIT;
+        return false;
+      }
+      if (limits_.memory_limit_bytes && over_memory()) {
+        result_.status = SearchStatus::MEMORY_LIMIT;
+        return false;
+      }
     }
     Frame& f = stack_.back();
     switch (f.phase) {
@@ -897,6 +928,10 @@ bool Search::search_loop(uint32_t part) {
           f.scope = net_.root();
           net_.first_tasks(f.scope, scratch_);
         }
+        // SHOP2's order: the choice after a decomposition is among its subtasks. With a
+        // list that is not ordered above it, other tasks may be ready, and HDDL would
+        // let them come first (search/completeness.h).
+        if (hddl_ && f.scope != net_.root() && !net_.node(f.scope).ordered_path) ++result_.stats.scope_limited;
         if (scratch_.empty() && goal_ && !goal_holds(*goal_, goal_vars_)) {
           ++result_.stats.goal_rejections;
           ++result_.stats.backtracks;
@@ -916,6 +951,10 @@ bool Search::search_loop(uint32_t part) {
           if (wanted != 0 && plans_this_part_ >= wanted) return true;
           stack_.pop_back();
           break;
+        }
+        if (loops_ && limits_.memory_limit_bytes && keys_would_pass_memory_limit()) {
+          result_.status = SearchStatus::MEMORY_LIMIT;
+          return false;
         }
         if (loops_ && repeats_on_path(f.scope)) {
           ++result_.stats.loops_pruned;
@@ -1040,6 +1079,7 @@ bool Search::search_loop(uint32_t part) {
         }
         if (kExtras && task_repeats_ && f.alt == 0 && repeats_open_decomposition(f.task)) {
           ++result_.stats.loops_pruned;
+          ++result_.stats.task_repeats_pruned;
           f.phase = Phase::NEXT_CANDIDATE;
           break;
         }
@@ -1223,6 +1263,8 @@ SearchResult deepening(const lang::Model& model, const logic::FunctionTable& fun
     total.loops_pruned += r.stats.loops_pruned;
     total.unreachable_pruned += r.stats.unreachable_pruned;
     total.goal_rejections += r.stats.goal_rejections;
+    total.task_repeats_pruned += r.stats.task_repeats_pruned;
+    total.scope_limited += r.stats.scope_limited;
     ++total.iterations;
     // DEPTH_LIMIT: a branch was cut and fewer plans than asked for were found.
     if (r.status != SearchStatus::DEPTH_LIMIT || last_bound) break;
@@ -1244,8 +1286,10 @@ SearchResult deepening(const lang::Model& model, const logic::FunctionTable& fun
 SearchResult Planner::plan_part(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part,
                                const lang::Expr* goal, uint32_t goal_vars) {
   SearchLimits l = resolve_search_defaults(limits, model_);
-  if (*l.strategy == SearchStrategy::ITERATIVE_DEEPENING) return deepening(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars);
-  return one_pass(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars);
+  return search_completing(l, [&](const SearchLimits& x) {
+    if (*x.strategy == SearchStrategy::ITERATIVE_DEEPENING) return deepening(model_, functions_, atoms, tasks, x, part, on_plan, goal, goal_vars);
+    return one_pass(model_, functions_, atoms, tasks, x, part, on_plan, goal, goal_vars);
+  });
 }
 
 SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& limits) {
@@ -1273,9 +1317,12 @@ SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& lim
     total.stats.satisfier_checks += r.stats.satisfier_checks;
     total.stats.max_depth = std::max(total.stats.max_depth, r.stats.max_depth);
     total.stats.goal_rejections += r.stats.goal_rejections;
+    total.stats.task_repeats_pruned += r.stats.task_repeats_pruned;
+    total.stats.scope_limited += r.stats.scope_limited;
+    total.stats.researches += r.stats.researches;
     if (r.status != SearchStatus::COMPLETE) {
       total.status = r.status;
-      if (r.status != SearchStatus::DEPTH_LIMIT) break;
+      if (r.status != SearchStatus::DEPTH_LIMIT && r.status != SearchStatus::INCOMPLETE) break;
     }
   }
   total.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -31,6 +31,13 @@ struct SearchLimits {
   double time_limit_seconds = 0.0;   // 0: none
   uint64_t node_limit = 0;           // 0: none
   uint64_t max_depth = 1'000'000;    // nested search decisions; 0: none
+  // The search stops (MEMORY_LIMIT) once the process's resident memory passes this;
+  // 0: none. Read every few milliseconds (search/memory_use.h).
+  uint64_t memory_limit_bytes = 0;
+  // When a search ends without a plan after a rule that can lose plans cut nodes (the
+  // task-repeat rule), and a time or node limit bounds a second search, search again
+  // without that rule in what is left of the limits (search/completeness.h).
+  bool research_if_incomplete = true;
   // Branch and bound for the cheapest plans: the search goes on past the first plan,
   // cuts every branch whose cost so far reaches the max_plans-th cheapest plan found,
   // and returns the max_plans cheapest distinct plans, cheapest first (max_plans 0:
@@ -73,6 +80,11 @@ enum class SearchStatus {
   TIME_LIMIT,
   NODE_LIMIT,
   DEPTH_LIMIT,  // some branch was cut at the depth limit and fewer plans than asked were found
+  // Every alternative left was explored and no plan found, but a rule that can lose
+  // plans cut some (SearchStats::task_repeats_pruned, scope_limited): not a proof that
+  // no plan exists.
+  INCOMPLETE,
+  MEMORY_LIMIT,  // the process's resident memory passed SearchLimits::memory_limit_bytes
 };
 
 struct SearchStats {
@@ -86,6 +98,15 @@ struct SearchStats {
   uint64_t loops_pruned = 0;        // loop_detection: nodes that repeated one on their path (or seen before)
   uint64_t unreachable_pruned = 0;  // prune_unreachable: operators and branches skipped
   uint64_t iterations = 0;          // depth-first passes (ITERATIVE_DEEPENING: one per bound)
+  // Of loops_pruned, the decompositions cut by the task-repeat rule (prune_task_repeats),
+  // which can lose plans.
+  uint64_t task_repeats_pruned = 0;
+  // HDDL, partially ordered networks: decisions limited to the subtasks of the task just
+  // decomposed while tasks outside it may have been ready (SHOP2's order). HDDL lets
+  // other tasks come between a decomposition and its first action, so this can lose
+  // plans.
+  uint64_t scope_limited = 0;
+  uint64_t researches = 0;          // searches run again without the task-repeat rule
   double seconds = 0.0;
 };
 

@@ -4,6 +4,9 @@ target_sources(chop PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/planner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/validator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/decomposition_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plan_names.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/completeness.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/memory_use.cpp
 )
 # The search loop is compiled twice (with and without the search additions); GCC's unit
 # growth limit would otherwise stop inlining the task network's accessors into both.

@@ -175,7 +175,7 @@ std::string actions(const lang::Model& m, const search::Plan& p) {
 // decomposition.
 void expect_ipc_valid(Loaded& l, const search::Plan& p) {
   auto file = std::make_shared<diag::SourceFile>("plan.ipc", io::ipc_text(l.model, p));
-  search::IpcPlan ipc = io::read_ipc_plan(file, *l.model.terms);
+  search::IpcPlan ipc = io::read_ipc_plan(file);
   auto r = search::check_decomposition(l.model, l.model.problems.front(), ipc, l.functions);
   EXPECT_TRUE(r.valid) << diag::render(r.error) << file->text();
 }
@@ -450,7 +450,7 @@ TEST(HddlIpc, WritesTheCompetitionFormat) {
 std::string ipc_error(Loaded& l, const std::string& text) {
   auto file = std::make_shared<diag::SourceFile>("plan.ipc", text);
   try {
-    search::IpcPlan ipc = io::read_ipc_plan(file, *l.model.terms);
+    search::IpcPlan ipc = io::read_ipc_plan(file);
     auto r = search::check_decomposition(l.model, l.model.problems.front(), ipc, l.functions);
     return r.valid ? "" : r.error.pos.to_string() + ": " + r.error.message;
   } catch (const diag::InputError& e) {
@@ -469,9 +469,9 @@ TEST(HddlIpc, NamesTheFirstBadLine) {
   EXPECT_EQ(ipc_error(*l, "==>\n0 do cooking\n1 do post\n2 do shopping\nroot 3\n3 day -> m-day 4 5 6\n4 run shopping -> m-run 2\n5 run post -> m-run 1\n6 run cooking -> m-run 0\n<==\n"),
             "plan.ipc:6:1: the subtasks listed do not match those of method 'm-day' (their tasks, or the order of their actions)");
   EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-day 2\n<==\n"),
-            "plan.ipc:9:1: method 'm-day' decomposes task 'day', not 'run'");
+            "plan.ipc:9:18: method 'm-day' decomposes task 'day', not 'run'");
   EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-walk 2\n<==\n"),
-            "plan.ipc:9:1: unknown method 'm-walk'");
+            "plan.ipc:9:18: unknown method 'm-walk' of task 'run'");
   EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n<==\n"),
             "plan.ipc:6:1: task id 6 is not defined by any line");
   EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 0\n6 run cooking -> m-run 2\n<==\n"),

@@ -71,6 +71,8 @@ const char* status_name(search::SearchStatus s) {
     case search::SearchStatus::TIME_LIMIT: return "time limit";
     case search::SearchStatus::NODE_LIMIT: return "node limit";
     case search::SearchStatus::DEPTH_LIMIT: return "depth limit";
+    case search::SearchStatus::INCOMPLETE: return "incomplete";
+    case search::SearchStatus::MEMORY_LIMIT: return "memory limit";
   }
   return "?";
 }

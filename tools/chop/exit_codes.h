@@ -10,6 +10,8 @@ enum ExitCode : int {
   TIME_LIMIT = 10,
   NODE_LIMIT = 11,
   DEPTH_LIMIT = 12,
+  INCOMPLETE = 13,      // no plan found, but pruning that can lose plans cut some: no proof
+  MEMORY_LIMIT = 14,
   INPUT_ERROR = 20,     // a file could not be read, or is malformed or inconsistent
   PLANNING_ERROR = 21,  // the domain failed while planning (bad call, non-atom effect, ...)
   USAGE_ERROR = 30,     // the command line is wrong

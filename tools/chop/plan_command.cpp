@@ -16,6 +16,7 @@
 #include "io/text_writer.h"
 #include "io/tree_writer.h"
 #include "priority_options.h"
+#include "search/memory_use.h"
 #include "search/planner.h"
 
 namespace chop::tool {
@@ -53,6 +54,7 @@ struct PlanArgs {
   double time_limit = 0;
   uint64_t node_limit = 0;
   uint64_t max_depth = 1'000'000;
+  std::optional<double> memory_limit_mib;  // unset: search::default_memory_limit_bytes()
   std::vector<std::string> plugins;
   std::string output;
   std::string format = "text";  // text, tree, json, dot, html or ipc
@@ -91,6 +93,21 @@ bool write_output(const std::string& path, const std::function<void(std::FILE*)>
   return ok;
 }
 
+// No plan, and no proof that none exists: says which rules cut what (docs/search.md).
+void report_incomplete(const search::SearchStats& s) {
+  std::fputs("chop: no plan found, but the search was not complete, so a plan may exist:\n", stderr);
+  if (s.task_repeats_pruned)
+    std::fprintf(stderr,
+                 "  the task-repeat rule of --loop-detection tasks cut %llu decompositions (it can lose plans); "
+                 "--loop-detection visited searches without it, and a --time-limit makes chop do so itself\n",
+                 static_cast<unsigned long long>(s.task_repeats_pruned));
+  if (s.scope_limited)
+    std::fprintf(stderr,
+                 "  %llu choices after a decomposition were limited to its subtasks (SHOP2's order), while a partially ordered network "
+                 "may have had other tasks ready; HDDL allows them in between\n",
+                 static_cast<unsigned long long>(s.scope_limited));
+}
+
 double peak_memory_mib() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -112,6 +129,10 @@ Command plan_command() {
     a->app->add_option("--node-limit", a->node_limit, "Stop after this many search nodes (exit code 11)");
     a->app->add_option("--max-depth", a->max_depth, "Cut search branches deeper than this (exit code 12 if that loses every plan); 0 for none")
         ->default_str("1000000");
+    a->app->add_option("--memory-limit", a->memory_limit_mib,
+                       "Stop the search once chop's resident memory passes this many MiB (exit code 14), with the plans found so far and "
+                       "the statistics; default half the machine's memory (or of its container's limit); 0 for none")
+        ->check(CLI::NonNegativeNumber);
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->add_option("--optimize", a->optimize,
                        "'cost': search on past the first plan for the cheapest (with --plans N, the N cheapest, cheapest first); "
@@ -164,6 +185,7 @@ Command plan_command() {
     limits.time_limit_seconds = a->time_limit;
     limits.node_limit = a->node_limit;
     limits.max_depth = a->max_depth;
+    limits.memory_limit_bytes = a->memory_limit_mib ? static_cast<uint64_t>(*a->memory_limit_mib * 1024.0 * 1024.0) : search::default_memory_limit_bytes();
     limits.optimize_cost = a->optimize == "cost";
     limits.compat = compat_of(a->compat);
     if (a->search != "auto") limits.strategy = a->search == "iterative" ? search::SearchStrategy::ITERATIVE_DEEPENING : search::SearchStrategy::DEPTH_FIRST;
@@ -230,6 +252,9 @@ Command plan_command() {
                    static_cast<unsigned long long>(s.nodes), static_cast<unsigned long long>(s.backtracks),
                    static_cast<unsigned long long>(s.satisfier_checks), static_cast<unsigned long long>(s.max_depth), s.seconds, peak_memory_mib());
       if (*limits.loop_detection) std::fprintf(stderr, "loops pruned: %llu\n", static_cast<unsigned long long>(s.loops_pruned));
+      if (*limits.prune_task_repeats) std::fprintf(stderr, "task repeats pruned: %llu\n", static_cast<unsigned long long>(s.task_repeats_pruned));
+      if (s.scope_limited) std::fprintf(stderr, "scope-limited choices: %llu\n", static_cast<unsigned long long>(s.scope_limited));
+      if (s.researches) std::fprintf(stderr, "searches again without the task-repeat rule: %llu\n", static_cast<unsigned long long>(s.researches));
       if (*limits.prune_unreachable) std::fprintf(stderr, "unreachable pruned: %llu\n", static_cast<unsigned long long>(s.unreachable_pruned));
       if (*limits.strategy == search::SearchStrategy::ITERATIVE_DEEPENING)
         std::fprintf(stderr, "iterations: %llu\n", static_cast<unsigned long long>(s.iterations));
@@ -239,8 +264,15 @@ Command plan_command() {
     }
     if (limits.optimize_cost && !result.plans.empty())
       std::fprintf(stderr, result.optimal ? "chop: optimal: no cheaper plan exists\n" : "chop: best plan found so far, not proven optimal\n");
+    if (result.stats.researches)
+      std::fprintf(stderr, "chop: the first search found no plan after the task-repeat rule of loop detection cut %llu decompositions; searched again without it\n",
+                   static_cast<unsigned long long>(result.stats.task_repeats_pruned));
     switch (result.status) {
       case search::SearchStatus::TIME_LIMIT: std::fputs("chop: time limit reached\n", stderr); return TIME_LIMIT;
+      case search::SearchStatus::MEMORY_LIMIT:
+        std::fprintf(stderr, "chop: memory limit reached (%.0f MiB; --memory-limit)\n", static_cast<double>(limits.memory_limit_bytes) / (1024.0 * 1024.0));
+        return MEMORY_LIMIT;
+      case search::SearchStatus::INCOMPLETE: report_incomplete(result.stats); return INCOMPLETE;
       case search::SearchStatus::NODE_LIMIT: std::fputs("chop: node limit reached\n", stderr); return NODE_LIMIT;
       case search::SearchStatus::DEPTH_LIMIT:
         std::fprintf(stderr, "chop: search depth limit %llu reached (raise --max-depth)\n", static_cast<unsigned long long>(limits.max_depth));

@@ -22,6 +22,7 @@ struct ValidateArgs {
   std::string domain, problem, plan;
   std::vector<std::string> plugins;
   bool quiet = false;
+  bool lenient = false;
   std::string compat = "chop";
   CLI::App* app = nullptr;
 };
@@ -135,7 +136,7 @@ bool read_plans(const std::string& path, lang::TermStore& terms, std::vector<sea
 
 // A plan in the competition's format: the whole decomposition is checked. Returns false
 // when the file is not in that format.
-bool validate_ipc(const std::string& path, lang::Model& model, const logic::FunctionTable& functions, bool quiet, int& code) {
+bool validate_ipc(const std::string& path, lang::Model& model, const logic::FunctionTable& functions, bool quiet, bool lenient, int& code) {
   diag::SourceRef file;
   try {
     file = sexpr::read_source_file(path);
@@ -145,13 +146,17 @@ bool validate_ipc(const std::string& path, lang::Model& model, const logic::Func
   if (!io::is_ipc_plan(file->text())) return false;
   search::IpcPlan plan;
   try {
-    plan = io::read_ipc_plan(file, *model.terms);
+    plan = io::read_ipc_plan(file);
   } catch (const diag::InputError& e) {
     std::fputs(diag::render(e.diagnostic()).c_str(), stderr);
     code = INPUT_ERROR;
     return true;
   }
-  search::DecompositionResult r = search::check_decomposition(model, model.problems.front(), plan, functions);
+  search::DecompositionOptions options;
+  options.lenient = lenient;
+  search::DecompositionResult r = search::check_decomposition(model, model.problems.front(), plan, functions, options);
+  if (!quiet)
+    for (const auto& w : r.warnings) std::fputs(diag::render(w).c_str(), stderr);
   if (r.valid) {
     if (!quiet) std::printf("plan: valid (%zu actions, %zu decompositions)\n", plan.actions.size(), plan.decompositions.size());
     code = SUCCESS;
@@ -180,6 +185,9 @@ Command validate_command() {
         ->required();
     a->app->add_option("--plugin", a->plugins, "Shared library exporting chop_register() with user functions and comparators");
     a->app->add_flag("-q,--quiet", a->quiet, "Print nothing when the plans are valid");
+    a->app->add_flag("--lenient", a->lenient,
+                     "Competition format: accept names that differ from the declared ones in letter case, or write '_' for '-' "
+                     "(the competition verifier's lenient mode); by default names must be written as declared");
     add_compat_option(*a->app, a->compat);
   };
   c.selected = [a] { return a->app->parsed(); };
@@ -192,7 +200,7 @@ Command validate_command() {
     print_diagnostics(sink);
     logic::FunctionTable functions;
     if (!load_plugins(a->plugins, functions)) return USAGE_ERROR;
-    if (int code = 0; validate_ipc(a->plan, model, functions, a->quiet, code)) return code;
+    if (int code = 0; validate_ipc(a->plan, model, functions, a->quiet, a->lenient, code)) return code;
     std::vector<search::PlanListing> plans;
     if (!read_plans(a->plan, *model.terms, plans)) return INPUT_ERROR;
     if (plans.empty()) {
