@@ -82,6 +82,7 @@ OUT=$(cd "$OUT" && pwd)
 RESULTS=$OUT/results.tsv
 COLUMNS_LINE="set	domain	problem	hash	same_as	chop	chop_s	chop_kib	chop_len	ht	ht_s	ht_kib	ht_len	chop_pp	chop_pp_lenient	chop_cv	chop_cv_lenient	ht_pp	ht_pp_lenient	ht_cv	ht_cv_lenient	load"
 [[ -s $RESULTS ]] || echo "$COLUMNS_LINE" >"$RESULTS"
+echo "$LIMIT" >"$OUT/limit"  # for bench/ipc/summary.sh
 
 is_problem() { grep -qi '(problem' "$1"; }
 domain_for() {

@@ -7,7 +7,7 @@
 # verifier, pandaPIparser, in its strict mode) and by HyperTensioN (accepted in the
 # verifier's lenient mode: it writes every name in lower case and '_' for '-', which
 # only the lenient mode reads); the IPC agile score of each (a problem solved in t
-# seconds scores 1 when t <= 1, else 1 - log(t)/log(S), S the time limit, default 60);
+# seconds scores 1 when t <= 1, else 1 - log(t)/log(S), S the run's time limit);
 # on how many of those both solve chop was faster (whole process, wall clock); the
 # largest peak memory (MiB) of each. Then the totals, how the unsolved runs ended, and
 # the validators' agreement: on every plan of both planners, chop validate against
@@ -15,15 +15,18 @@
 # disagreement listed.
 set -euo pipefail
 LIMIT=60
+LIMIT_GIVEN=0
 while (($#)); do
   case $1 in
-    --limit) LIMIT=$2; shift ;;
+    --limit) LIMIT=$2; LIMIT_GIVEN=1; shift ;;
     -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) break ;;
   esac
   shift
 done
 (($# == 1)) && [[ -f $1 ]] || { echo "usage: bench/ipc/summary.sh [--limit S] RESULTS.tsv" >&2; exit 2; }
+# The limit the run used, unless told.
+if [[ $LIMIT_GIVEN == 0 && -f $(dirname "$1")/limit ]]; then LIMIT=$(cat "$(dirname "$1")/limit"); fi
 
 awk -F'\t' -v limit="$LIMIT" '
 function score(t) { if (t <= 1) return 1; if (t > limit) return 0; return 1 - log(t) / log(limit) }
