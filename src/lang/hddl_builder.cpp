@@ -410,7 +410,15 @@ private:
     uint32_t arity = 0;
     if (auto a = info_.action_symbol.find(written); a != info_.action_symbol.end()) {
       t.name = a->second;
-      arity = action_arity_.at(written);
+      // A problem's builder has not read the domain's actions: their operators say it.
+      auto known = action_arity_.find(written);
+      if (known != action_arity_.end()) {
+        arity = known->second;
+      } else {
+        const auto& ops = model_.domain.operators_by_name;
+        auto op = ops.find(a->second);
+        arity = op == ops.end() ? 0 : model_.domain.operators[op->second.front()].arity;
+      }
     } else if (auto c = info_.task_arity.find(written); c != info_.task_arity.end()) {
       t.name = written;
       arity = c->second;

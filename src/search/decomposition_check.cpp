@@ -263,13 +263,18 @@ private:
     return x.first == kNoPos || y.first == kNoPos || x.last < y.first;
   }
   // Assigns listed child j onwards to unused members; calls done() on each full match
-  // until it returns true.
+  // until it returns true. As in the competition's verifier, the listing is itself an
+  // order the method allows: a member is listed only after every member it follows.
   template <typename Done>
   bool match(const lang::TaskTree& list, const std::vector<std::vector<bool>>& before, const std::vector<uint32_t>& kids, uint32_t frame, std::size_t j,
              std::vector<uint32_t>& member_of, std::vector<bool>& used, Done&& done) {
     if (j == kids.size()) return done();
     for (std::size_t k = 0; k < list.children.size(); ++k) {
       if (used[k]) continue;
+      bool listed_in_order = true;
+      for (std::size_t p = 0; p < list.children.size() && listed_in_order; ++p)
+        if (before[k][p] && !used[p]) listed_in_order = false;
+      if (!listed_in_order) continue;
       bool ordered = true;
       for (std::size_t i = 0; i < j && ordered; ++i) {
         if (before[k][member_of[i]]) ordered = precedes(kids[i], kids[j]);
@@ -350,8 +355,8 @@ private:
     });
     engine_.restore(mark);
     if (!node.matchings.empty()) return;
-    if (!node.line) bad(plan_.root_pos, "the root tasks do not match the problem's task network (its tasks, or the order of their actions)");
-    bad(node.line->pos, "the subtasks listed do not match those of method '" + node.line->method.text + "' (their tasks, or the order of their actions)");
+    if (!node.line) bad(plan_.root_pos, "the root tasks do not match the problem's task network (their tasks, the order they are listed in, or the order of their actions)");
+    bad(node.line->pos, "the subtasks listed do not match those of method '" + node.line->method.text + "' (their tasks, the order they are listed in, or the order of their actions)");
   }
 
   // Tries the combinations of matchings of the decompositions that have several.

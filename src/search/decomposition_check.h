@@ -5,8 +5,8 @@
 //   mode, the verifier's `--lenient`, letter case may differ and `_` may stand for `-`),
 //   with the declared number of arguments, each of its parameter's type;
 // - every decomposition applies a method of its task: its subtasks matched to the
-//   listed ids, the method's and the problem's ordering constraints holding between
-//   the actions below them;
+//   listed ids, listed in an order the method allows, the method's and the problem's
+//   ordering constraints holding between the actions below them;
 // - every task is reached once from the root tasks;
 // - the actions replay from the initial state, and each method's precondition holds
 //   at some point between the moment its task may start (every task ordered before it

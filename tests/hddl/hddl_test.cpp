@@ -463,11 +463,14 @@ TEST(HddlIpc, NamesTheFirstBadLine) {
   const std::string head = "==>\n0 do shopping\n1 do post\n2 do cooking\nroot 3\n";
   const std::string good = head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-run 2\n<==\n";
   EXPECT_EQ(ipc_error(*l, good), "");
-  // Any listing of a partial order's subtasks will do.
-  EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 6 4 5\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-run 2\n<==\n"), "");
+  // Any listing of a partial order's subtasks that its constraints allow will do; one
+  // that lists cooking before shopping does not (the competition's verifier's rule).
+  EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 5 4 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-run 2\n<==\n"), "");
+  EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 6 4 5\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-run 2\n<==\n"),
+            "plan.ipc:6:1: the subtasks listed do not match those of method 'm-day' (their tasks, the order they are listed in, or the order of their actions)");
   // Cooking before shopping breaks the method's ordering.
   EXPECT_EQ(ipc_error(*l, "==>\n0 do cooking\n1 do post\n2 do shopping\nroot 3\n3 day -> m-day 4 5 6\n4 run shopping -> m-run 2\n5 run post -> m-run 1\n6 run cooking -> m-run 0\n<==\n"),
-            "plan.ipc:6:1: the subtasks listed do not match those of method 'm-day' (their tasks, or the order of their actions)");
+            "plan.ipc:6:1: the subtasks listed do not match those of method 'm-day' (their tasks, the order they are listed in, or the order of their actions)");
   EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-day 2\n<==\n"),
             "plan.ipc:9:18: method 'm-day' decomposes task 'day', not 'run'");
   EXPECT_EQ(ipc_error(*l, head + "3 day -> m-day 4 5 6\n4 run shopping -> m-run 0\n5 run post -> m-run 1\n6 run cooking -> m-walk 2\n<==\n"),

@@ -98,14 +98,14 @@ void report_incomplete(const search::SearchStats& s) {
   std::fputs("chop: no plan found, but the search was not complete, so a plan may exist:\n", stderr);
   if (s.task_repeats_pruned)
     std::fprintf(stderr,
-                 "  the task-repeat rule of --loop-detection tasks cut %llu decompositions (it can lose plans); "
+                 "  the task-repeat rule of --loop-detection tasks cut %llu decomposition%s (it can lose plans); "
                  "--loop-detection visited searches without it, and a --time-limit makes chop do so itself\n",
-                 static_cast<unsigned long long>(s.task_repeats_pruned));
+                 static_cast<unsigned long long>(s.task_repeats_pruned), s.task_repeats_pruned == 1 ? "" : "s");
   if (s.scope_limited)
     std::fprintf(stderr,
-                 "  %llu choices after a decomposition were limited to its subtasks (SHOP2's order), while a partially ordered network "
+                 "  %llu choice%s after a decomposition %s limited to its subtasks (SHOP2's order), while a partially ordered network "
                  "may have had other tasks ready; HDDL allows them in between\n",
-                 static_cast<unsigned long long>(s.scope_limited));
+                 static_cast<unsigned long long>(s.scope_limited), s.scope_limited == 1 ? "" : "s", s.scope_limited == 1 ? "was" : "were");
 }
 
 double peak_memory_mib() {
@@ -265,8 +265,8 @@ Command plan_command() {
     if (limits.optimize_cost && !result.plans.empty())
       std::fprintf(stderr, result.optimal ? "chop: optimal: no cheaper plan exists\n" : "chop: best plan found so far, not proven optimal\n");
     if (result.stats.researches)
-      std::fprintf(stderr, "chop: the first search found no plan after the task-repeat rule of loop detection cut %llu decompositions; searched again without it\n",
-                   static_cast<unsigned long long>(result.stats.task_repeats_pruned));
+      std::fprintf(stderr, "chop: the first search found no plan after the task-repeat rule of loop detection cut %llu decomposition%s; searched again without it\n",
+                   static_cast<unsigned long long>(result.stats.task_repeats_pruned), result.stats.task_repeats_pruned == 1 ? "" : "s");
     switch (result.status) {
       case search::SearchStatus::TIME_LIMIT: std::fputs("chop: time limit reached\n", stderr); return TIME_LIMIT;
       case search::SearchStatus::MEMORY_LIMIT:
