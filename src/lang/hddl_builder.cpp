@@ -1,4 +1,5 @@
 #include "lang/hddl_builder.h"
+#include "lang/hddl_pullup.h"
 
 #include <algorithm>
 #include <cctype>
@@ -655,7 +656,6 @@ private:
     }
     return out;
   }
-  std::unordered_set<SymbolId> changed_predicates_;  // see find_changed_predicates()
   std::vector<std::pair<uint32_t, Typed>> parameters(const NodeRef& list) {
     std::vector<std::pair<uint32_t, Typed>> out;
     for (const Typed& t : typed_list(list, true, "parameters")) {
@@ -821,84 +821,26 @@ private:
     d.operators.push_back(std::move(op));
   }
 
-  // The predicates some action adds or deletes; the others never change.
-  void find_changed_predicates() {
-    changed_predicates_.clear();
-    for (const auto& op : model_.domain.operators)
-      for (const EffectList* list : {&op.add, &op.del})
-        for (const auto& e : list->items) note_changed(e);
-  }
-  void note_changed(const Effect& e) {
-    if (e.kind == Effect::Kind::ATOM || e.kind == Effect::Kind::PROTECTION) {
-      if (terms_.kind(e.atom) == TermKind::CONS) changed_predicates_.insert(terms_.symbol_of(terms_.head(e.atom)));
-    }
-    for (const auto& inner : e.effects) note_changed(inner);
-  }
-  // `t` with each variable replaced by its term in `binding`; false if `t` holds a
-  // variable `binding` lacks, or a call.
-  bool substitute(TermId t, const std::unordered_map<uint32_t, TermId>& binding, TermId& out) {
-    switch (terms_.kind(t)) {
-      case TermKind::VAR: {
-        auto it = binding.find(terms_.node(t).a);
-        if (it == binding.end()) return false;
-        out = it->second;
-        return true;
-      }
-      case TermKind::CONS: {
-        TermId head = 0, tail = 0;
-        if (!substitute(terms_.head(t), binding, head) || !substitute(terms_.tail(t), binding, tail)) return false;
-        out = terms_.cons(head, tail);
-        return true;
-      }
-      case TermKind::CALL: return false;
-      default: out = t; return true;
-    }
-  }
-  // Competition methods often leave parameters that only their subtasks name
-  // (Satellite's do_mission names neither the satellite nor the instrument), which the
-  // precondition would enumerate over their types. A precondition atom of an action
-  // among the subtasks whose predicate no action changes holds when the method is
-  // applied exactly when it holds at that action, so it joins the method's
-  // precondition: it binds those parameters from the state instead, and cuts only
-  // decompositions whose action could never apply. The action a method does first
-  // (the first of an ordered network, or its only subtask) runs in the state the
-  // method's precondition is read in, so all of its precondition atoms join, changed
-  // predicates too. (HyperTensioN's pullup extension does the same and more.)
-  void pull_up_static_preconditions(const TaskTree& tasks, std::vector<Expr>& conjuncts) {
-    const auto& d = model_.domain;
-    std::unordered_set<TermId> present;
-    for (const auto& c : conjuncts)
-      if (c.kind == ExprKind::ATOM) present.insert(c.term);
-    const bool first_runs_first = tasks.children.size() == 1 || (tasks.ordered && !tasks.partial());
-    for (std::size_t k = 0; k < tasks.children.size(); ++k) {
-      const TaskTree& t = tasks.children[k];
-      const bool runs_first = k == 0 && first_runs_first;
-      if (!t.is_atom) continue;
-      auto ops = d.operators_by_name.find(t.name);
-      if (ops == d.operators_by_name.end()) continue;
-      const std::vector<TermId> args = terms_.elements(t.task);
-      for (uint32_t index : ops->second) {
-        const Operator& op = d.operators[index];
-        const std::vector<TermId> head = terms_.elements(op.head);
-        if (head.size() != args.size()) continue;
-        std::unordered_map<uint32_t, TermId> binding;
-        for (std::size_t i = 1; i < head.size(); ++i)
-          if (terms_.kind(head[i]) == TermKind::VAR) binding.emplace(terms_.node(head[i]).a, args[i]);
-        auto pull = [&](const Expr& e) {
-          if (e.kind != ExprKind::ATOM || (!runs_first && changed_predicates_.count(e.pred))) return;
-          TermId atom = 0;
-          if (!substitute(e.term, binding, atom) || !present.insert(atom).second) return;
-          Expr pulled = e;
-          pulled.term = atom;
-          pulled.pos = t.pos;
-          conjuncts.push_back(std::move(pulled));
-        };
-        if (op.pre.expr.kind == ExprKind::AND) {
-          for (const auto& c : op.pre.expr.children) pull(c);
-        } else {
-          pull(op.pre.expr);
-        }
-      }
+  // Adds to every method's precondition the conditions below it that hold when it is
+  // applied (lang/hddl_pullup.h): parameters only the subtasks name are then bound from
+  // the state (Satellite's do_mission names neither the satellite nor the instrument),
+  // and a decomposition whose subtasks could not complete is cut where it starts.
+  void pull_up() {
+    auto& d = model_.domain;
+    std::vector<std::vector<Expr>> own(d.methods.size());
+    for (const auto& draft : drafts_) own[draft.method] = draft.conjuncts;
+    const std::vector<PulledConditions> pulled = pull_up_conditions(d, terms_, own);
+    for (const auto& draft : drafts_) {
+      MethodBranch& b = d.methods[draft.method].branches.front();
+      auto with = [&](const std::vector<Expr>& more) {
+        std::vector<Expr> conjuncts = draft.conjuncts;
+        conjuncts.insert(conjuncts.end(), more.begin(), more.end());
+        conjuncts = cheapest_order(std::move(conjuncts), draft.head_vars, terms_);
+        return typed_precondition(draft.params, draft.head_vars, std::move(conjuncts), draft.subtask_vars, draft.pos);
+      };
+      const PulledConditions& p = pulled[draft.method];
+      b.pre = with(p.anywhere);
+      if (p.in_order.size() != p.anywhere.size()) b.pre_in_order = with(p.in_order);
     }
   }
 
@@ -953,11 +895,12 @@ private:
     if (pre) append_conjuncts(expr(*pre), conjuncts);
     if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
     const diag::SourcePos pre_pos = pre ? pre->pos() : n.pos();
-    std::vector<Expr> written = conjuncts;
-    pull_up_static_preconditions(b.tasks, conjuncts);
-    b.pre = typed_precondition(params, head_vars, std::move(conjuncts), subtask_vars, pre_pos);
+    // The conditions pulled up from the subtasks join once every method is read
+    // (pull_up_conditions, at the end of the domain).
+    b.pre = typed_precondition(params, head_vars, conjuncts, subtask_vars, pre_pos);
     info_.method_preconditions.resize(model_.domain.methods.size());
-    info_.method_preconditions.push_back(typed_precondition(params, head_vars, std::move(written), subtask_vars, pre_pos));
+    info_.method_preconditions.push_back(b.pre);
+    drafts_.push_back(MethodDraft{static_cast<uint32_t>(model_.domain.methods.size()), params, head_vars, std::move(conjuncts), subtask_vars, pre_pos});
     m.branches.push_back(std::move(b));
     vars_ = nullptr;
     auto& d = model_.domain;
@@ -1068,6 +1011,16 @@ private:
   std::unordered_map<SymbolId, NodeRef> declaration_nodes_;
   std::unordered_set<SymbolId> method_names_;
   std::vector<NodeRef> id_nodes_;
+  // What a method's precondition is made of, kept until every method is read.
+  struct MethodDraft {
+    uint32_t method;
+    std::vector<std::pair<uint32_t, Typed>> params;
+    std::vector<uint32_t> head_vars;
+    std::vector<Expr> conjuncts;  // its own precondition and constraints
+    std::vector<uint32_t> subtask_vars;
+    diag::SourcePos pos;
+  };
+  std::vector<MethodDraft> drafts_;
 };
 
 void HddlBuilder::domain(const sexpr::Tree& tree) {
@@ -1141,7 +1094,6 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
     auto parts = items[i].children();
     if (parts[0].is_symbol(":action")) action(items[i], parts);
   }
-  find_changed_predicates();
   for (std::size_t i = 2; i < items.size(); ++i) {
     auto parts = items[i].children();
     if (parts[0].is_symbol(":method")) {
@@ -1149,6 +1101,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
       method(items[i], parts);
     }
   }
+  pull_up();
 }
 
 void HddlBuilder::problem(const sexpr::Tree& tree) {

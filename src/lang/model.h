@@ -96,6 +96,10 @@ struct TaskTree {
 struct MethodBranch {
   SymbolId label = kNoLabel;
   Precondition pre;
+  // HDDL: the precondition with the conditions below it that hold when the method is
+  // applied with every task list above it ordered (lang/hddl_pullup.h); the search reads
+  // it there, `pre` elsewhere. Unset: the same as `pre`.
+  std::optional<Precondition> pre_in_order;
   TaskTree tasks;
   diag::SourcePos pos;
 };

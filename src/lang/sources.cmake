@@ -3,6 +3,7 @@ target_sources(chop PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/terms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hddl_builder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hddl_pullup.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hddl_printer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/printer.cpp

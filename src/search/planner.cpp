@@ -9,6 +9,7 @@
 #include "lang/printer.h"
 #include "search/completeness.h"
 #include "search/memory_use.h"
+#include "search/recursion.h"
 
 namespace chop::search {
 
@@ -250,7 +251,7 @@ inline uint64_t mix64(uint64_t z) {
   return z ^ (z >> 31);
 }
 // Element families (state atom, protection, task at a position, structure) get distinct tags.
-enum : uint64_t { kAtomTag = 1, kProtectTag = 2, kTaskTag = 3, kListTag = 4 };
+enum : uint64_t { kAtomTag = 1, kProtectTag = 2, kTaskTag = 3, kListTag = 4, kCallTag = 5 };
 inline NodeKey element_key(uint64_t tag, uint64_t x, uint64_t y = 0) {
   uint64_t base = (tag << 60) ^ (x * 0x9E3779B97F4A7C15ull) ^ (y * 0xC2B2AE3D27D4EB4Full);
   return {mix64(base ^ 0x243F6A8885A308D3ull), mix64(base ^ 0x13198A2E03707344ull) * 0xA4093822299F31D1ull + 1};
@@ -335,6 +336,11 @@ private:
   }
 
   bool start_pre(Frame& f, const Precondition& pre, uint32_t nvars);
+  // HDDL: with every task list above the task ordered, the precondition that reads the
+  // conditions its subtasks need further on (lang/hddl_pullup.h).
+  const Precondition& branch_pre(const lang::MethodBranch& b, uint32_t task) const {
+    return b.pre_in_order && net_.node(task).ordered_path ? *b.pre_in_order : b.pre;
+  }
   [[noreturn]] void throw_user_error(const logic::UserFunctionError& e) const;
   bool next_pre(Frame& f);
   void use_solution(Frame& f);
@@ -410,6 +416,22 @@ private:
   [[gnu::noinline]] bool repeats_open_decomposition(uint32_t task) const;
   [[gnu::noinline]] void open_decomposition(uint32_t task) { open_decompositions_.emplace(decomposition_key(task), task); }
   [[gnu::noinline]] void close_decomposition(uint32_t task);
+  // prune_task_repeats, HDDL: the recursive calls of the methods under way, by method and
+  // values (search/recursion.h), with the node of the call.
+  std::vector<RecursiveCall> calls_;
+  std::unordered_multimap<NodeKey, uint32_t, NodeKeyHash> open_calls_;
+  bool marks_call(uint32_t method) const { return method < calls_.size() && calls_[method].subtask != UINT32_MAX; }
+  NodeKey call_key(uint32_t method, uint32_t frame) {
+    const auto& vars = calls_[method].vars;
+    NodeKey k = element_key(kCallTag, method, vars.size());
+    for (uint32_t j = 0; j < vars.size(); ++j) add_key(k, element_key(kCallTag, engine_.resolve_value(frame, vars[j]), j + 1));
+    return k;
+  }
+  [[gnu::noinline]] bool repeats_open_call(uint32_t method, uint32_t frame, uint32_t task);
+  [[gnu::noinline]] void open_call(uint32_t method, uint32_t frame, uint32_t task) {
+    open_calls_.emplace(call_key(method, frame), net_.child(task, calls_[method].subtask));
+  }
+  [[gnu::noinline]] void close_call(uint32_t method, uint32_t frame, uint32_t task);
   bool sequence_ = false;  // totally ordered: the network's key is kept incrementally
   NodeKey state_key_, net_key_;
   uint32_t open_tasks_ = 0;  // sequence_: tasks left in the network
@@ -516,6 +538,28 @@ bool Search::repeats_open_decomposition(uint32_t task) const {
       if (a == it->second) return true;
   }
   return false;
+}
+
+// Whether `task`, about to be decomposed by `method` with these values, lies inside the
+// recursive call of the same method with the same values, still under way.
+bool Search::repeats_open_call(uint32_t method, uint32_t frame, uint32_t task) {
+  auto [from, to] = open_calls_.equal_range(call_key(method, frame));
+  for (auto it = from; it != to; ++it) {
+    if (net_.node(it->second).done) continue;
+    for (uint32_t a = task; a != kNone; a = net_.node(a).tree_parent)
+      if (a == it->second) return true;
+  }
+  return false;
+}
+
+void Search::close_call(uint32_t method, uint32_t frame, uint32_t task) {
+  const uint32_t call = net_.child(task, calls_[method].subtask);
+  auto [from, to] = open_calls_.equal_range(call_key(method, frame));
+  for (auto it = from; it != to; ++it)
+    if (it->second == call) {
+      open_calls_.erase(it);
+      return;
+    }
 }
 
 void Search::close_decomposition(uint32_t task) {
@@ -864,6 +908,7 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
   task_repeats_ = loops_ && limits_.prune_task_repeats.value_or(false);
   prune_ = limits_.prune_unreachable.value_or(false);
   if (prune_) reach_ = analyse_reachability(domain_, terms_, atoms);
+  if (task_repeats_ && hddl_) calls_ = find_recursive_calls(domain_, terms_);
   for (TermId a : atoms)
     if (state_.add(a) && loops_) add_key(state_key_, element_key(kAtomTag, a));
   net_.reset(tasks, terms_);
@@ -1116,7 +1161,7 @@ bool Search::search_loop(uint32_t part) {
             break;
           }
         }
-        if (start_pre(f, m.branches[f.branch].pre, m.vars.count())) f.phase = Phase::M_EXPAND;
+        if (start_pre(f, branch_pre(m.branches[f.branch], f.task), m.vars.count())) f.phase = Phase::M_EXPAND;
         else ++f.branch;
         break;
       }
@@ -1131,18 +1176,29 @@ bool Search::search_loop(uint32_t part) {
           f.phase = Phase::M_BRANCH;
           break;
         }
+        if (kExtras && task_repeats_ && marks_call(mi) && repeats_open_call(mi, f.frame, f.task)) {
+          ++result_.stats.loops_pruned;
+          ++result_.stats.task_repeats_pruned;
+          f.phase = Phase::M_NEXT;
+          break;
+        }
         instantiated_.clear();
         instantiate(subtasks, f.frame, instantiated_);
         if (kExtras && loops_) loops_expand(f.task);
         if (kExtras && task_repeats_) open_decomposition(f.task);
         f.net_mark = net_.mark();
         net_.expand(f.task, subtasks, instantiated_, mi, f.branch, limits_.compat == Compat::JSHOP2);
+        if (kExtras && task_repeats_ && marks_call(mi)) open_call(mi, f.frame, f.task);
         f.phase = Phase::M_CHILD_DONE;
         push_child(f.task);
         break;
       }
       case Phase::M_CHILD_DONE: {
         f.found = true;
+        if (kExtras && task_repeats_) {
+          const uint32_t mi = (*methods_of(net_.node(f.task).name))[f.alt];
+          if (marks_call(mi)) close_call(mi, f.frame, f.task);
+        }
         net_.undo_to(f.net_mark);
         if (kExtras && task_repeats_) close_decomposition(f.task);
         if (kExtras && loops_) loops_restore_net();
