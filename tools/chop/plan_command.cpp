@@ -147,7 +147,8 @@ Command plan_command() {
                        "on: prune a search node whose state and remaining tasks repeat a node on its own path; "
                        "visited: also one that repeats any node seen before (with --plans 1, no --optimize; else as on); "
                        "tasks: visited, and a compound task met again in the same state inside its own decomposition is not decomposed "
-                       "(ends left recursion; can lose plans); "
+                       "(ends left recursion), nor, for HDDL, a recursive method with the same values inside its own recursive call (can lose "
+                       "plans: a search that finds none then ends with exit code 13); "
                        "auto: off for JSHOP2 input (its exact search), tasks for HDDL input")
         ->check(CLI::IsMember({"auto", "on", "visited", "tasks", "off"}))
         ->default_str("auto");
