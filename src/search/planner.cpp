@@ -420,6 +420,16 @@ private:
   // values (search/recursion.h), with the node of the call.
   std::vector<RecursiveCall> calls_;
   std::unordered_multimap<NodeKey, uint32_t, NodeKeyHash> open_calls_;
+  // The remembered calls tried since a recursive call last completed (kept across
+  // backtracking), and the calls under way, innermost last, with their frame's depth.
+  std::unordered_set<NodeKey, NodeKeyHash> tried_calls_;
+  std::vector<std::pair<uint32_t, std::size_t>> open_knots_;
+  [[gnu::noinline]] void forget_tried_calls_once_done() {
+    while (!open_knots_.empty() && net_.node(open_knots_.back().first).done) {
+      open_knots_.pop_back();
+      tried_calls_.clear();
+    }
+  }
   bool marks_call(uint32_t method) const { return method < calls_.size() && calls_[method].subtask != UINT32_MAX; }
   NodeKey call_key(uint32_t method, uint32_t frame) {
     const auto& vars = calls_[method].vars;
@@ -997,6 +1007,7 @@ bool Search::search_loop(uint32_t part) {
           stack_.pop_back();
           break;
         }
+        if (kExtras && !open_knots_.empty()) forget_tried_calls_once_done();
         if (loops_ && limits_.memory_limit_bytes && keys_would_pass_memory_limit()) {
           result_.status = SearchStatus::MEMORY_LIMIT;
           return false;
@@ -1176,7 +1187,8 @@ bool Search::search_loop(uint32_t part) {
           f.phase = Phase::M_BRANCH;
           break;
         }
-        if (kExtras && task_repeats_ && marks_call(mi) && repeats_open_call(mi, f.frame, f.task)) {
+        if (kExtras && task_repeats_ && marks_call(mi) &&
+            ((calls_[mi].remembered && tried_calls_.count(call_key(mi, f.frame))) || repeats_open_call(mi, f.frame, f.task))) {
           ++result_.stats.loops_pruned;
           ++result_.stats.task_repeats_pruned;
           f.phase = Phase::M_NEXT;
@@ -1188,7 +1200,13 @@ bool Search::search_loop(uint32_t part) {
         if (kExtras && task_repeats_) open_decomposition(f.task);
         f.net_mark = net_.mark();
         net_.expand(f.task, subtasks, instantiated_, mi, f.branch, limits_.compat == Compat::JSHOP2);
-        if (kExtras && task_repeats_ && marks_call(mi)) open_call(mi, f.frame, f.task);
+        if (kExtras && task_repeats_ && marks_call(mi)) {
+          open_call(mi, f.frame, f.task);
+          if (calls_[mi].remembered) {
+            tried_calls_.insert(call_key(mi, f.frame));
+            open_knots_.emplace_back(net_.child(f.task, calls_[mi].subtask), stack_.size());
+          }
+        }
         f.phase = Phase::M_CHILD_DONE;
         push_child(f.task);
         break;
@@ -1198,6 +1216,7 @@ bool Search::search_loop(uint32_t part) {
         if (kExtras && task_repeats_) {
           const uint32_t mi = (*methods_of(net_.node(f.task).name))[f.alt];
           if (marks_call(mi)) close_call(mi, f.frame, f.task);
+          if (!open_knots_.empty() && open_knots_.back().second == stack_.size()) open_knots_.pop_back();
         }
         net_.undo_to(f.net_mark);
         if (kExtras && task_repeats_) close_decomposition(f.task);

@@ -1,6 +1,7 @@
 #include "search/recursion.h"
 
 #include <algorithm>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -22,6 +23,14 @@ void term_vars(const lang::TermStore& terms, lang::TermId t, std::vector<uint32_
 void sort_unique(std::vector<uint32_t>& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// The variables in order of first appearance.
+std::vector<uint32_t> first_appearance(const std::vector<uint32_t>& v) {
+  std::vector<uint32_t> out;
+  for (uint32_t x : v)
+    if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+  return out;
 }
 
 }  // namespace
@@ -59,6 +68,7 @@ std::vector<RecursiveCall> find_recursive_calls(const lang::Domain& d, const lan
       auto r = reach.find(t.name);
       const bool recursive = t.name == m.name || (r != reach.end() && r->second.count(m.name));
       if (!recursive) continue;
+      const std::vector<uint32_t> in_order = first_appearance(vars);
       sort_unique(vars);
       std::vector<uint32_t> head, call;
       term_vars(terms, m.head, head);
@@ -68,10 +78,26 @@ std::vector<RecursiveCall> find_recursive_calls(const lang::Domain& d, const lan
       const bool free_vars = std::any_of(vars.begin(), vars.end(), [&](uint32_t v) { return !std::binary_search(head.begin(), head.end(), v); }) ||
                              m.vars.count() > head.size();
       const bool marked = (t.name == m.name && list.children.size() > 1) || !free_vars || call.empty() || call != vars;
-      if (marked) out[mi] = RecursiveCall{k, vars};
+      if (marked) out[mi] = RecursiveCall{k, in_order, false};
       break;
     }
   }
+  // Of the marked methods of a task whose marks name the same variables (by name, in
+  // order), the last is remembered.
+  auto names = [&](uint32_t mi) {
+    std::vector<std::string> n;
+    for (uint32_t v : out[mi].vars) n.push_back(d.methods[mi].vars.names[v]);
+    return n;
+  };
+  for (const auto& [task, methods] : d.methods_by_name)
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      const uint32_t mi = methods[i];
+      if (out[mi].subtask == UINT32_MAX) continue;
+      bool later = false;
+      for (std::size_t j = i + 1; j < methods.size() && !later; ++j)
+        later = out[methods[j]].subtask != UINT32_MAX && names(methods[j]) == names(mi);
+      out[mi].remembered = !later;
+    }
   return out;
 }
 

@@ -19,12 +19,20 @@ namespace chop::search {
 
 struct RecursiveCall {
   uint32_t subtask = UINT32_MAX;  // index of the recursive subtask in the method's list; UINT32_MAX: none
-  std::vector<uint32_t> vars;     // the method's variables the mark is made of
+  std::vector<uint32_t> vars;     // the method's variables the mark is made of, in order of appearance
+  // Also remembered once tried, across backtracking, until some recursive call of the
+  // search completes: a call tried since then is not tried again. HyperTensioN's
+  // compiled domains do this for the last method of a task among those whose marks
+  // name the same variables (its "visit"; the earlier ones only "mark"). A left
+  // recursion, which descends without acting, then tries each intermediate step once
+  // instead of in every order.
+  bool remembered = false;
 };
 
 // For each method (by index): its first subtask whose task can decompose, through any
 // chain of methods, into the method's own task, and the variables of the subtasks up
-// to it. A method is left unmarked (as HyperTensioN leaves it) when the mark would say
+// to it, and which of them are remembered. A method is left unmarked (as HyperTensioN
+// leaves it) when the mark would say
 // no more than the recursive task's own arguments: its call is not the method's own
 // task among several subtasks, it has free variables, and the call's arguments are
 // exactly the variables of the subtasks up to it.

@@ -223,7 +223,9 @@ TEST(CompetitionNoPlan, TheTaskRepeatRuleIsNotAProofAndALimitSearchesAgain) {
 // ---- memory -------------------------------------------------------------------------------------
 
 TEST(CompetitionMemory, ALimitStopsTheSearchCleanlyWithItsStatistics) {
-  ToolRun r = chop("plan bits-domain.hddl bits-problem.hddl --stats --memory-limit 16", "memory");
+  // Loop detection of states seen before, without the HDDL repeat rules (which would cut
+  // this search short): each of the 4 million states keeps a key.
+  ToolRun r = chop("plan bits-domain.hddl bits-problem.hddl --stats --memory-limit 16 --loop-detection visited", "memory");
   EXPECT_EQ(r.code, 14) << r.err;
   EXPECT_NE(r.err.find("chop: memory limit reached (16 MiB; --memory-limit)\n"), std::string::npos) << r.err;
   const auto at = r.err.find("peak memory: ");
