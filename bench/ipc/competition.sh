@@ -5,7 +5,8 @@
 #
 # usage: bench/ipc/competition.sh [--limit S] [--memory-limit MIB] [--chop PATH]
 #          [--hypertension DIR] [--ruby PATH] [--verifier PATH] [--out DIR]
-#          [--only REGEX] [--chop-only NAME]... [--flags "..."] NAME=DIR...
+#          [--only REGEX] [--chop-only NAME]... [--ht-from RESULTS] [--flags "..."]
+#          NAME=DIR...
 #
 # Each NAME=DIR is a set: DIR holds one folder per domain (for example the
 # total-order folder of github.com/panda-planner-dev/ipc2020-domains or of
@@ -17,7 +18,10 @@
 # Debian's ruby as in the competition, `Hype.rb -IPC DOMAIN PROBLEM typredicate pullup
 # dejavu run`, in a scratch folder (it writes its compiled files beside the inputs);
 # --chop-only NAME skips it on that set (chop's partial-order search on the
-# partial-order sets). The verifier is pandaPIparser built from
+# partial-order sets). --ht-from RESULTS takes HyperTensioN's columns (its result,
+# time, memory and the verdicts on its plans) from an earlier run's results.tsv instead
+# of running it again (HyperTensioN is the same program; the report must say so). The
+# verifier is pandaPIparser built from
 # github.com/panda-planner-dev/pandaPIparser (Debian's flex, bison, gengetopt).
 #
 # One process at a time, never in parallel: per problem chop and HyperTensioN in turn,
@@ -45,6 +49,7 @@ OUT=
 ONLY=
 FLAGS=
 CHOP_ONLY=()
+HT_FROM=
 while (($#)); do
   case $1 in
     --limit) LIMIT=$2; shift ;;
@@ -56,8 +61,9 @@ while (($#)); do
     --out) OUT=$2; shift ;;
     --only) ONLY=$2; shift ;;
     --chop-only) CHOP_ONLY+=("$2"); shift ;;
+    --ht-from) HT_FROM=$2; shift ;;
     --flags) FLAGS=$2; shift ;;
-    -h|--help) sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "bench/ipc/competition.sh: unknown option '$1'" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -142,7 +148,8 @@ verdicts() {
 run_chop() {
   local domain=$1 prob=$2 stem=$3
   # shellcheck disable=SC2086  # FLAGS is a list of options
-  measure "$stem.chop.ipc" "$stem.chop.err" "$stem.chop.time" "$CHOP" plan "$domain" "$prob" --format ipc --stats --time-limit "$LIMIT" --memory-limit "$MEMORY" $FLAGS
+  # The search stops itself a second before the limit, so that its statistics are written.
+  measure "$stem.chop.ipc" "$stem.chop.err" "$stem.chop.time" "$CHOP" plan "$domain" "$prob" --format ipc --stats --time-limit "$((LIMIT - 1))" --memory-limit "$MEMORY" $FLAGS
   case $CODE in
     0) CHOP_RESULT=plan ;;
     1) CHOP_RESULT=no-plan ;;
@@ -164,7 +171,17 @@ run_chop() {
 run_ht() {
   local domain=$1 prob=$2 stem=$3 work
   HT_RESULT=- HT_S=- HT_KIB=- HT_LEN=- HT_V="-	-	-	-"
-  [[ -n $HT && $RUN_HT == 1 ]] || return 0
+  [[ $RUN_HT == 1 ]] || return 0
+  if [[ -n $HT_FROM ]]; then
+    local line
+    line=$(awk -F'\t' -v k="$KEY" '$1 "/" $2 "/" $3 == k {print; exit}' "$HT_FROM")
+    [[ -n $line ]] || return 0
+    IFS=$'\t' read -r -a c <<<"$line"
+    HT_RESULT=${c[9]} HT_S=${c[10]} HT_KIB=${c[11]} HT_LEN=${c[12]}
+    HT_V="${c[17]}	${c[18]}	${c[19]}	${c[20]}"
+    return 0
+  fi
+  [[ -n $HT ]] || return 0
   # A scratch folder: HyperTensioN writes its compiled domain and problem beside them,
   # and wants both files to end alike.
   work=$(mktemp -d "$OUT/ht-work.XXXXXX")
@@ -195,7 +212,7 @@ while IFS=$'\t' read -r set dom prob hash same rest; do
   [[ $same == - ]] && HASHED[$hash]="$set/$dom/$prob"
 done <"$RESULTS"
 
-echo "chop: $CHOP ($(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')); HyperTensioN: ${HT:-not run}; verifier: $VERIFIER"
+echo "chop: $CHOP ($(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')); HyperTensioN: ${HT_FROM:+results of }${HT_FROM:-${HT:-not run}}; verifier: $VERIFIER"
 echo "limit ${LIMIT}s and ${MEMORY} MiB per planner and problem; results: $RESULTS"
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg), cores: $(nproc)"
 INDEX=0
@@ -229,6 +246,7 @@ for spec in "$@"; do
         continue
       fi
       stem="$OUT/$name/$dom.$p"
+      KEY=$key
       load=$(cut -d' ' -f1 /proc/loadavg)
       if ((INDEX % 2 == 0)); then
         run_chop "$domain" "$prob" "$stem"
