@@ -918,7 +918,13 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
   task_repeats_ = loops_ && limits_.prune_task_repeats.value_or(false);
   prune_ = limits_.prune_unreachable.value_or(false);
   if (prune_) reach_ = analyse_reachability(domain_, terms_, atoms);
-  if (task_repeats_ && hddl_) calls_ = find_recursive_calls(domain_, terms_);
+  if (task_repeats_ && hddl_) {
+    std::vector<TermId> roots;
+    problem_tasks(tasks, roots);
+    std::vector<lang::SymbolId> names;
+    for (TermId t : roots) names.push_back(terms_.symbol_of(terms_.head(t)));
+    calls_ = find_recursive_calls(domain_, terms_, names);
+  }
   for (TermId a : atoms)
     if (state_.add(a) && loops_) add_key(state_key_, element_key(kAtomTag, a));
   net_.reset(tasks, terms_);

@@ -1,6 +1,7 @@
 #include "search/recursion.h"
 
 #include <algorithm>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -35,39 +36,64 @@ std::vector<uint32_t> first_appearance(const std::vector<uint32_t>& v) {
 
 }  // namespace
 
-std::vector<RecursiveCall> find_recursive_calls(const lang::Domain& d, const lang::TermStore& terms) {
-  // The task names each compound task's methods can lead to (transitively).
-  std::unordered_map<lang::SymbolId, std::unordered_set<lang::SymbolId>> reach;
-  for (const auto& m : d.methods)
-    for (const auto& b : m.branches)
-      for (const auto& t : b.tasks.children)
-        if (t.is_atom) reach[m.name].insert(t.name);
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (auto& [task, names] : reach) {
-      std::vector<lang::SymbolId> more;
-      for (lang::SymbolId n : names) {
-        auto it = reach.find(n);
-        if (it == reach.end()) continue;
-        for (lang::SymbolId x : it->second)
-          if (!names.count(x)) more.push_back(x);
-      }
-      for (lang::SymbolId x : more) grew |= names.insert(x).second;
+namespace {
+
+// The recursive calls, as HyperTensioN's dejavu finds them: walking the method graph
+// from the root tasks along every path, a subtask whose task is already on the path
+// closes a cycle there. At most `budget` steps of the walk (the paths of a large domain
+// can be many); what is found by then is kept.
+class CallFinder {
+public:
+  CallFinder(const lang::Domain& d) : d_(d) {}
+  std::set<std::pair<uint32_t, uint32_t>> run(const std::vector<lang::SymbolId>& roots) {
+    for (lang::SymbolId r : roots) {
+      std::vector<lang::SymbolId> path;
+      visit(r, path);
     }
+    return calls_;
   }
+
+private:
+  void visit(lang::SymbolId task, std::vector<lang::SymbolId>& path) {
+    auto it = d_.methods_by_name.find(task);
+    if (it == d_.methods_by_name.end() || budget_ == 0) return;
+    --budget_;
+    path.push_back(task);
+    for (uint32_t mi : it->second)
+      for (const auto& b : d_.methods[mi].branches)
+        for (uint32_t k = 0; k < b.tasks.children.size(); ++k) {
+          const lang::TaskTree& t = b.tasks.children[k];
+          if (!t.is_atom) continue;
+          if (std::find(path.begin(), path.end(), t.name) != path.end()) calls_.emplace(mi, k);
+          else visit(t.name, path);
+        }
+    path.pop_back();
+  }
+  const lang::Domain& d_;
+  std::set<std::pair<uint32_t, uint32_t>> calls_;  // (method, subtask)
+  uint64_t budget_ = 1'000'000;
+};
+
+}  // namespace
+
+std::vector<RecursiveCall> find_recursive_calls(const lang::Domain& d, const lang::TermStore& terms, const std::vector<lang::SymbolId>& roots) {
+  // A method's first recursive call is marked.
+  std::unordered_map<uint32_t, uint32_t> first_call;
+  for (auto [mi, k] : CallFinder(d).run(roots))
+    if (!first_call.count(mi)) first_call[mi] = k;
   std::vector<RecursiveCall> out(d.methods.size());
   for (uint32_t mi = 0; mi < d.methods.size(); ++mi) {
     const lang::Method& m = d.methods[mi];
     if (m.branches.size() != 1) continue;
     const lang::TaskTree& list = m.branches.front().tasks;
+    auto call_at = first_call.find(mi);
+    if (call_at == first_call.end()) continue;
     std::vector<uint32_t> vars;
     for (uint32_t k = 0; k < list.children.size(); ++k) {
       const lang::TaskTree& t = list.children[k];
       if (!t.is_atom) break;
       term_vars(terms, t.task, vars);
-      auto r = reach.find(t.name);
-      const bool recursive = t.name == m.name || (r != reach.end() && r->second.count(m.name));
-      if (!recursive) continue;
+      if (k != call_at->second) continue;
       const std::vector<uint32_t> in_order = first_appearance(vars);
       sort_unique(vars);
       std::vector<uint32_t> head, call;

@@ -29,13 +29,14 @@ struct RecursiveCall {
   bool remembered = false;
 };
 
-// For each method (by index): its first subtask whose task can decompose, through any
-// chain of methods, into the method's own task, and the variables of the subtasks up
-// to it, and which of them are remembered. A method is left unmarked (as HyperTensioN
+// For each method (by index): its first recursive call, found as HyperTensioN's dejavu
+// finds them (walking the method graph from the problem's root tasks along every path,
+// a subtask whose task is already on the path), the variables of the subtasks up to
+// it, and which of them are remembered. A method is left unmarked (as HyperTensioN
 // leaves it) when the mark would say
 // no more than the recursive task's own arguments: its call is not the method's own
 // task among several subtasks, it has free variables, and the call's arguments are
 // exactly the variables of the subtasks up to it.
-std::vector<RecursiveCall> find_recursive_calls(const lang::Domain& domain, const lang::TermStore& terms);
+std::vector<RecursiveCall> find_recursive_calls(const lang::Domain& domain, const lang::TermStore& terms, const std::vector<lang::SymbolId>& roots);
 
 }  // namespace chop::search
