@@ -107,6 +107,13 @@ private:
     if (!is_plain_name(n)) expected(n, what);
     return intern(n);
   }
+  // A declaration's name: every output writes it as declared here, whatever spelling
+  // of it was read first (a type, a predicate, a use before the declaration).
+  SymbolId declared_name(const NodeRef& n, const char* what) {
+    SymbolId s = name(n, what);
+    terms_.symbols().respell(s, n.text());
+    return s;
+  }
   const std::string& text_of(SymbolId s) const { return model_.name(s); }
 
   // ---- types ---------------------------------------------------------------------------
@@ -757,7 +764,7 @@ private:
     for (std::size_t i = 1; i < items.size(); ++i) {
       auto parts = list_of(items[i], "a task '(name ?args...)'");
       if (parts.empty()) expected(items[i], "a task '(name ?args...)'");
-      SymbolId t = name(parts[0], "a task name");
+      SymbolId t = declared_name(parts[0], "a task name");
       if (info_.task_arity.count(t)) fail(parts[0], "task '" + text_of(t) + "' is declared twice");
       info_.task_arity[t] = static_cast<uint32_t>(typed_args(items[i], parts, &info_.parameter_types[t]));
     }
@@ -767,7 +774,7 @@ private:
   // `(:tasks (name ?a - t) ...)` above is the other.
   void task(const NodeRef& n, const std::vector<NodeRef>& parts) {
     if (parts.size() < 2) missing(n, "a task name");
-    SymbolId t = name(parts[1], "a task name");
+    SymbolId t = declared_name(parts[1], "a task name");
     if (info_.task_arity.count(t)) fail(parts[1], "task '" + text_of(t) + "' is declared twice");
     std::size_t arity = 0;
     for (const auto& [key, value] : fields(n, parts, 2)) {
@@ -847,7 +854,7 @@ private:
   void method(const NodeRef& n, const std::vector<NodeRef>& items) {
     Method m;
     m.pos = n.pos();
-    SymbolId label = name(items[1], "a method name");
+    SymbolId label = declared_name(items[1], "a method name");
     if (!method_names_.insert(label).second) fail(items[1], "method '" + text_of(label) + "' is defined twice");
     Context c(*this, "in method '" + text_of(label) + "'");
     vars_ = &m.vars;
@@ -1052,7 +1059,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
     else if (key.is_symbol(":task")) task(items[i], parts);
     else if (key.is_symbol(":action")) {
       if (parts.size() < 2) missing(items[i], "an action name");
-      SymbolId a = name(parts[1], "an action name");
+      SymbolId a = declared_name(parts[1], "an action name");
       if (info_.action_symbol.count(a)) fail(parts[1], "action '" + text_of(a) + "' is defined twice");
       info_.action_symbol[a] = terms_.symbols().intern("!" + text_of(a));
       // Arity from the :parameters field, read again (checked) when the action is built.
@@ -1085,7 +1092,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
         untyped_from = info_.constants.size();
         continue;
       }
-      info_.constants.emplace_back(name(members[k], "a constant name"), object_type());
+      info_.constants.emplace_back(declared_name(members[k], "a constant name"), object_type());
     }
   }
   // Actions before methods (each kept in file order), so that a method can read the
@@ -1146,7 +1153,7 @@ void HddlBuilder::problem(const sexpr::Tree& tree) {
           untyped.clear();
           continue;
         }
-        untyped.push_back(name(members[k], "an object name"));
+        untyped.push_back(declared_name(members[k], "an object name"));
       }
       for (SymbolId o : untyped) add_type_atoms(o, object_type(), part, seen);
     } else if (key.is_symbol(":htn")) {

@@ -176,6 +176,12 @@ bool equal_folded(std::string_view a, std::string_view b) {
 
 bool SymbolTable::same_name(std::string_view stored, std::string_view name) const { return fold_ ? equal_folded(stored, name) : stored == name; }
 
+void SymbolTable::respell(SymbolId id, std::string_view spelling) {
+  // Same length and same folded bytes: the slot's key stays right, and the stored
+  // string keeps its buffer, so views of it stay valid.
+  if (fold_ && names_[id] != spelling && equal_folded(names_[id], spelling)) names_.assign(id, spelling);
+}
+
 void SymbolTable::set_case_insensitive() {
   if (fold_) return;
   fold_ = true;

@@ -30,6 +30,7 @@ public:
   const std::string& operator[](std::size_t i) const { return chunks_[i >> kShift][i & kMask]; }
   std::size_t size() const { return size_; }
   void push_back(std::string_view name);
+  void assign(std::size_t i, std::string_view name) { chunks_[i >> kShift][i & kMask].assign(name); }
   void truncate(std::size_t n);  // forgets the names from n on
 
 private:
@@ -56,6 +57,11 @@ public:
   // reader folds names to lower case itself, and user function names keep their case).
   void set_case_insensitive();
   bool case_insensitive() const { return fold_; }
+  // Case-insensitive mode: from now on the symbol is written `spelling`, a spelling of
+  // the same name. A declaration decides how a plan writes what it declares: an object
+  // named as a type of another case was declared before it (Ultralight-Cockpit's object
+  // windDirectionCondition of type WindDirectionCondition) is written as the object.
+  void respell(SymbolId id, std::string_view spelling);
   std::size_t size() const { return names_.size(); }
   // Forgets every symbol from `size` on (see TermStore::truncate).
   void truncate(std::size_t size);

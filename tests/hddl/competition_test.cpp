@@ -108,6 +108,22 @@ TEST(CompetitionNames, SymbolTableMatchesCaseInsensitivelyAndKeepsTheFirstSpelli
   EXPECT_NE(exact.intern("Drive"), exact.intern("drive"));
 }
 
+// pandaPIparser: kinds-plan.ipc true in both modes; kinds-type-spelling.ipc (the object
+// written as its type is) false strict, true lenient.
+TEST(CompetitionNames, AnObjectNamedAsATypeIsWrittenAsTheProblemDeclaresIt) {
+  ToolRun r = chop("plan kinds-domain.hddl kinds-problem.hddl --format ipc", "kinds");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, read_text(kCorpus / "kinds-plan.ipc"));
+  ToolRun valid = chop("validate kinds-domain.hddl kinds-problem.hddl kinds-plan.ipc", "kinds-valid");
+  EXPECT_EQ(valid.code, 0) << valid.out << valid.err;
+  ToolRun as_type = chop("validate kinds-domain.hddl kinds-problem.hddl kinds-type-spelling.ipc", "kinds-as-type");
+  EXPECT_EQ(as_type.code, 2) << as_type.out << as_type.err;
+  EXPECT_EQ(first_line(as_type.out.substr(as_type.out.find('\n') + 1)), "kinds-type-spelling.ipc:2:19: error: object 'WindCondition' is not declared: the problem writes 'windCondition' (names are compared as written; "
+            "--lenient ignores letter case and reads '_' as '-')");
+  ToolRun lenient = chop("validate --lenient kinds-domain.hddl kinds-problem.hddl kinds-type-spelling.ipc", "kinds-lenient");
+  EXPECT_EQ(lenient.code, 0) << lenient.out << lenient.err;
+}
+
 // ---- the validator, strict and lenient ------------------------------------------------------
 
 struct ValidateCase {
