@@ -3,8 +3,12 @@
 #
 # usage: bench/ipc/summary.sh [--limit S] RESULTS.tsv
 #
-# Per set and domain: problems; solved by chop (its plan accepted by the competition's
-# verifier, pandaPIparser, in its strict mode) and by HyperTensioN (accepted in the
+# Per set and domain: problems; how chop's runs ended (a plan; a plan the competition's
+# verifier accepts in its strict mode; no plan with exit 1, a proof; no plan with exit
+# 13, after pruning that can lose plans; the time limit; the memory limit); solved by
+# chop (its plan accepted by the competition's
+# verifier, pandaPIparser, in its strict mode) and by HyperTensioN (on the problems it
+# ran: "HT run"; accepted in the
 # verifier's lenient mode: it writes every name in lower case and '_' for '-', which
 # only the lenient mode reads); the IPC agile score of each (a problem solved in t
 # seconds scores 1 when t <= 1, else 1 - log(t)/log(S), S the run's time limit);
@@ -19,7 +23,7 @@ LIMIT_GIVEN=0
 while (($#)); do
   case $1 in
     --limit) LIMIT=$2; LIMIT_GIVEN=1; shift ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) break ;;
   esac
   shift
@@ -41,7 +45,14 @@ NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
   chop_ok = $col["chop"] == "plan" && $col["chop_pp"] == "true" && cs <= limit
   ht_ran = $col["ht"] != "-"
   ht_ok = $col["ht"] == "plan" && $col["ht_pp_lenient"] == "true" && hs <= limit
-  if (ht_ran) ht_any[set] = 1
+  if (ht_ran) { ht_any[set] = 1; hr[key]++ }
+  # How the runs of chop ended: a plan, exit 1 (no plan exists: a proof), exit 13 (no plan
+  # after pruning that can lose plans), the time limit, the memory limit.
+  if ($col["chop"] == "plan") cplan[key]++
+  else if ($col["chop"] == "no-plan") cnone[key]++
+  else if ($col["chop"] == "incomplete") cinc[key]++
+  else if ($col["chop"] == "timeout") ctime[key]++
+  else if ($col["chop"] == "memory") cmemout[key]++
   if (chop_ok) { cn[key]++; csc[key] += score(cs) }
   if (ht_ok) { hn[key]++; hsc[key] += score(hs) }
   if (chop_ok && ht_ok) { both[key]++; if (cs < hs) faster[key]++ }
@@ -67,27 +78,26 @@ END {
   for (s = 1; s <= nsets; s++) {
     set = sets[s]
     printf "\n## %s (time limit %d s)\n\n", set, limit
-    if (set in ht_any) {
-      print "| domain | problems | chop solved | HT solved | chop score | HT score | both | chop faster | chop peak MiB | HT peak MiB |"
-      print "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
-    } else {
-      print "| domain | problems | chop solved | chop score | chop peak MiB |"
-      print "| --- | ---: | ---: | ---: | ---: |"
-    }
-    T = TC = TH = TCS = THS = TB = TF = TCM = THM = 0
+    head = "| domain | problems | chop plans | verified (strict) | no plan, proved | no plan, not proved | timeouts | memory-outs | chop score | chop peak MiB |"
+    rule = "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    if (set in ht_any) { head = head " HT run | HT solved | HT score | both | chop faster | HT peak MiB |"; rule = rule " ---: | ---: | ---: | ---: | ---: | ---: |" }
+    print head; print rule
+    T = TP = TC = TN = TI = TT = TM = TH = TR = TCS = THS = TB = TF = TCM = THM = 0
     for (d = 1; d <= ndoms[set]; d++) {
       dom = doms[set, d]; key = set SUBSEP dom
-      if (set in ht_any)
-        printf "| %s | %d | %d | %d | %.2f | %.2f | %d | %d | %.0f | %.0f |\n", dom, n[key], cn[key], hn[key], csc[key], hsc[key], both[key], faster[key], cmem[key], hmem[key]
-      else
-        printf "| %s | %d | %d | %.2f | %.0f |\n", dom, n[key], cn[key], csc[key], cmem[key]
-      T += n[key]; TC += cn[key]; TH += hn[key]; TCS += csc[key]; THS += hsc[key]; TB += both[key]; TF += faster[key]
+      printf "| %s | %d | %d | %d | %d | %d | %d | %d | %.2f | %.0f |", dom, n[key], cplan[key], cn[key], cnone[key], cinc[key], ctime[key], cmemout[key], csc[key], cmem[key]
+      if (set in ht_any) {
+        if (hr[key]) printf " %d | %d | %.2f | %d | %d | %.0f |", hr[key], hn[key], hsc[key], both[key], faster[key], hmem[key]
+        else printf " 0 | - | - | - | - | - |"
+      }
+      printf "\n"
+      T += n[key]; TP += cplan[key]; TC += cn[key]; TN += cnone[key]; TI += cinc[key]; TT += ctime[key]; TM += cmemout[key]
+      TH += hn[key]; TR += hr[key]; TCS += csc[key]; THS += hsc[key]; TB += both[key]; TF += faster[key]
       if (cmem[key] > TCM) TCM = cmem[key]; if (hmem[key] > THM) THM = hmem[key]
     }
-    if (set in ht_any)
-      printf "| **total** | %d | %d | %d | %.2f | %.2f | %d | %d | %.0f | %.0f |\n", T, TC, TH, TCS, THS, TB, TF, TCM, THM
-    else
-      printf "| **total** | %d | %d | %.2f | %.0f |\n", T, TC, TCS, TCM
+    printf "| **total** | %d | %d | %d | %d | %d | %d | %d | %.2f | %.0f |", T, TP, TC, TN, TI, TT, TM, TCS, TCM
+    if (set in ht_any) printf " %d | %d | %.2f | %d | %d | %.0f |", TR, TH, THS, TB, TF, THM
+    printf "\n"
     printf "\nruns that ended otherwise:"
     for (k in ends) { split(k, a, SUBSEP); if (a[1] == set && a[2] !~ / plan$/) printf " %s: %d;", a[2], ends[k] }
     printf "\n"
