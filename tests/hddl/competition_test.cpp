@@ -238,15 +238,28 @@ TEST(CompetitionNoPlan, TheTaskRepeatRuleIsNotAProofAndALimitSearchesAgain) {
 
 // ---- memory -------------------------------------------------------------------------------------
 
+// The "peak memory: X MiB" of a --stats report.
+double peak_mib(const ToolRun& r) {
+  const auto at = r.err.find("peak memory: ");
+  return at == std::string::npos ? -1.0 : std::stod(r.err.substr(at + 13));
+}
+
 TEST(CompetitionMemory, ALimitStopsTheSearchCleanlyWithItsStatistics) {
+  // The limit is 16 MiB above what the process holds for a small problem (a sanitizer
+  // build starts far larger than a release build).
+  ToolRun small = chop("plan caps-domain.hddl caps-problem.hddl --stats", "memory-base");
+  ASSERT_EQ(small.code, 0) << small.err;
+  ASSERT_GT(peak_mib(small), 0.0) << small.err;
+  const int limit = static_cast<int>(peak_mib(small)) + 16;
   // Loop detection of states seen before, without the HDDL repeat rules (which would cut
   // this search short): each of the 4 million states keeps a key.
-  ToolRun r = chop("plan bits-domain.hddl bits-problem.hddl --stats --memory-limit 16 --loop-detection visited", "memory");
+  ToolRun r = chop("plan bits-domain.hddl bits-problem.hddl --stats --loop-detection visited --memory-limit " + std::to_string(limit), "memory");
   EXPECT_EQ(r.code, 14) << r.err;
-  EXPECT_NE(r.err.find("chop: memory limit reached (16 MiB; --memory-limit)\n"), std::string::npos) << r.err;
-  const auto at = r.err.find("peak memory: ");
-  ASSERT_NE(at, std::string::npos) << r.err;
-  EXPECT_LE(std::stod(r.err.substr(at + 13)), 16.0) << r.err;
+  EXPECT_NE(r.err.find("chop: memory limit reached (" + std::to_string(limit) + " MiB; --memory-limit)\n"), std::string::npos) << r.err;
+  EXPECT_GT(peak_mib(r), 0.0) << r.err;
+  // Resident memory is read every few milliseconds: the peak may pass the limit by what
+  // the search allocates between two readings (0.5 MiB seen in the sanitizer build).
+  EXPECT_LE(peak_mib(r), limit + 4) << r.err;
   EXPECT_NE(r.err.find("nodes: "), std::string::npos) << r.err;
 }
 
