@@ -1,7 +1,9 @@
 #include "lang/hddl_builder.h"
+#include "lang/hddl_pullup.h"
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -98,10 +100,19 @@ private:
   }
 
   // ---- names ---------------------------------------------------------------------------
-  SymbolId intern(const NodeRef& n) { return terms_.symbols().intern(n.folded()); }
+  // As written: the symbol table matches names case-insensitively (HDDL's rule) and
+  // keeps the first spelling, which every output prints.
+  SymbolId intern(const NodeRef& n) { return terms_.symbols().intern(n.text()); }
   SymbolId name(const NodeRef& n, const char* what) {
     if (!is_plain_name(n)) expected(n, what);
     return intern(n);
+  }
+  // A declaration's name: every output writes it as declared here, whatever spelling
+  // of it was read first (a type, a predicate, a use before the declaration).
+  SymbolId declared_name(const NodeRef& n, const char* what) {
+    SymbolId s = name(n, what);
+    terms_.symbols().respell(s, n.text());
+    return s;
   }
   const std::string& text_of(SymbolId s) const { return model_.name(s); }
 
@@ -123,6 +134,17 @@ private:
     if (!declaring_types_ && !type_known(t)) fail(n, "unknown type '" + text_of(t) + "'");
     return {t};
   }
+  // `-type` written without the space, as one competition domain has it
+  // (Ultralight-Cockpit's `?c -HeadingCondition`): the competition's parser reads the
+  // '-' apart, as the type's marker. Returns the type, or nothing for any other node.
+  std::optional<std::vector<SymbolId>> attached_type(const NodeRef& n) {
+    if (!n.is_symbol()) return std::nullopt;
+    const std::string_view t = n.text();
+    if (t.size() < 2 || t[0] != '-' || !std::isalpha(static_cast<unsigned char>(t[1]))) return std::nullopt;
+    SymbolId type = terms_.symbols().intern(t.substr(1));
+    if (!type_known(type)) fail(n, "unknown type '" + text_of(type) + "'");
+    return std::vector<SymbolId>{type};
+  }
   // Reads `a b - t c d - u e`: untyped members are objects.
   std::vector<Typed> typed_list(const NodeRef& n, bool variables, const char* what) {
     std::vector<Typed> out;
@@ -130,6 +152,12 @@ private:
     auto items = list_of(n, std::string("a list of ") + what);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const NodeRef& it = items[i];
+      if (auto attached = attached_type(it)) {
+        if (untyped_from == out.size()) fail(it, std::string("expected ") + (variables ? "a variable" : "a name") + " before '-', found '-'");
+        for (std::size_t k = untyped_from; k < out.size(); ++k) out[k].types = *attached;
+        untyped_from = out.size();
+        continue;
+      }
       if (it.is_symbol("-")) {
         if (untyped_from == out.size()) fail(it, std::string("expected ") + (variables ? "a variable" : "a name") + " before '-', found '-'");
         if (i + 1 >= items.size()) missing(n, "a type after '-'");
@@ -390,7 +418,15 @@ private:
     uint32_t arity = 0;
     if (auto a = info_.action_symbol.find(written); a != info_.action_symbol.end()) {
       t.name = a->second;
-      arity = action_arity_.at(written);
+      // A problem's builder has not read the domain's actions: their operators say it.
+      auto known = action_arity_.find(written);
+      if (known != action_arity_.end()) {
+        arity = known->second;
+      } else {
+        const auto& ops = model_.domain.operators_by_name;
+        auto op = ops.find(a->second);
+        arity = op == ops.end() ? 0 : model_.domain.operators[op->second.front()].arity;
+      }
     } else if (auto c = info_.task_arity.find(written); c != info_.task_arity.end()) {
       t.name = written;
       arity = c->second;
@@ -627,7 +663,6 @@ private:
     }
     return out;
   }
-  std::unordered_set<SymbolId> changed_predicates_;  // see find_changed_predicates()
   std::vector<std::pair<uint32_t, Typed>> parameters(const NodeRef& list) {
     std::vector<std::pair<uint32_t, Typed>> out;
     for (const Typed& t : typed_list(list, true, "parameters")) {
@@ -700,27 +735,38 @@ private:
       declaration_nodes_.emplace(p, parts[0]);
     }
   }
-  // Counts `?a ?b - t` after a declaration's name, checking the types.
-  std::size_t typed_args(const NodeRef& decl, const std::vector<NodeRef>& parts) {
-    std::size_t count = 0;
+  // Counts `?a ?b - t` after a declaration's name, checking the types; `types_out`
+  // gets each argument's types (object when untyped).
+  std::size_t typed_args(const NodeRef& decl, const std::vector<NodeRef>& parts, std::vector<std::vector<SymbolId>>* types_out = nullptr) {
+    std::vector<std::vector<SymbolId>> types;
+    std::size_t untyped_from = 0;
     for (std::size_t k = 1; k < parts.size(); ++k) {
+      if (auto attached = attached_type(parts[k])) {
+        for (std::size_t j = untyped_from; j < types.size(); ++j) types[j] = *attached;
+        untyped_from = types.size();
+        continue;
+      }
       if (parts[k].is_symbol("-")) {
         if (k + 1 >= parts.size()) missing(decl, "a type after '-'");
-        type_ref(parts[++k]);
+        auto t = type_ref(parts[++k]);
+        for (std::size_t j = untyped_from; j < types.size(); ++j) types[j] = t;
+        untyped_from = types.size();
         continue;
       }
       if (!is_variable(parts[k])) expected(parts[k], "a variable '?name'");
-      ++count;
+      types.push_back({object_type()});
     }
+    const std::size_t count = types.size();
+    if (types_out) *types_out = std::move(types);
     return count;
   }
   void tasks(const std::vector<NodeRef>& items) {
     for (std::size_t i = 1; i < items.size(); ++i) {
       auto parts = list_of(items[i], "a task '(name ?args...)'");
       if (parts.empty()) expected(items[i], "a task '(name ?args...)'");
-      SymbolId t = name(parts[0], "a task name");
+      SymbolId t = declared_name(parts[0], "a task name");
       if (info_.task_arity.count(t)) fail(parts[0], "task '" + text_of(t) + "' is declared twice");
-      info_.task_arity[t] = static_cast<uint32_t>(typed_args(items[i], parts));
+      info_.task_arity[t] = static_cast<uint32_t>(typed_args(items[i], parts, &info_.parameter_types[t]));
     }
   }
 
@@ -728,15 +774,16 @@ private:
   // `(:tasks (name ?a - t) ...)` above is the other.
   void task(const NodeRef& n, const std::vector<NodeRef>& parts) {
     if (parts.size() < 2) missing(n, "a task name");
-    SymbolId t = name(parts[1], "a task name");
+    SymbolId t = declared_name(parts[1], "a task name");
     if (info_.task_arity.count(t)) fail(parts[1], "task '" + text_of(t) + "' is declared twice");
     std::size_t arity = 0;
     for (const auto& [key, value] : fields(n, parts, 2)) {
       if (!key.is_symbol(":parameters")) fail(key, "expected ':parameters', found keyword '" + std::string(key.text()) + "'");
       std::vector<NodeRef> decl{parts[1]};  // typed_args reads from the second member
       for (const auto& p : list_of(value, "a parameter list '(?x - type ...)'")) decl.push_back(p);
-      arity = typed_args(value, decl);
+      arity = typed_args(value, decl, &info_.parameter_types[t]);
     }
+    info_.parameter_types[t];  // no :parameters: none
     info_.task_arity[t] = static_cast<uint32_t>(arity);
     declaration_nodes_.emplace(t, parts[1]);
   }
@@ -761,9 +808,12 @@ private:
     }
     std::vector<TermId> head{terms_.symbol(op.name)};
     std::vector<uint32_t> head_vars;
+    auto& types = info_.parameter_types[op.name];
+    types.clear();
     for (auto& [v, t] : params) {
       head.push_back(terms_.var(v));
       head_vars.push_back(v);
+      types.push_back(t.types);
     }
     op.head = terms_.list(head);
     op.arity = static_cast<uint32_t>(params.size());
@@ -778,91 +828,33 @@ private:
     d.operators.push_back(std::move(op));
   }
 
-  // The predicates some action adds or deletes; the others never change.
-  void find_changed_predicates() {
-    changed_predicates_.clear();
-    for (const auto& op : model_.domain.operators)
-      for (const EffectList* list : {&op.add, &op.del})
-        for (const auto& e : list->items) note_changed(e);
-  }
-  void note_changed(const Effect& e) {
-    if (e.kind == Effect::Kind::ATOM || e.kind == Effect::Kind::PROTECTION) {
-      if (terms_.kind(e.atom) == TermKind::CONS) changed_predicates_.insert(terms_.symbol_of(terms_.head(e.atom)));
-    }
-    for (const auto& inner : e.effects) note_changed(inner);
-  }
-  // `t` with each variable replaced by its term in `binding`; false if `t` holds a
-  // variable `binding` lacks, or a call.
-  bool substitute(TermId t, const std::unordered_map<uint32_t, TermId>& binding, TermId& out) {
-    switch (terms_.kind(t)) {
-      case TermKind::VAR: {
-        auto it = binding.find(terms_.node(t).a);
-        if (it == binding.end()) return false;
-        out = it->second;
-        return true;
-      }
-      case TermKind::CONS: {
-        TermId head = 0, tail = 0;
-        if (!substitute(terms_.head(t), binding, head) || !substitute(terms_.tail(t), binding, tail)) return false;
-        out = terms_.cons(head, tail);
-        return true;
-      }
-      case TermKind::CALL: return false;
-      default: out = t; return true;
-    }
-  }
-  // Competition methods often leave parameters that only their subtasks name
-  // (Satellite's do_mission names neither the satellite nor the instrument), which the
-  // precondition would enumerate over their types. A precondition atom of an action
-  // among the subtasks whose predicate no action changes holds when the method is
-  // applied exactly when it holds at that action, so it joins the method's
-  // precondition: it binds those parameters from the state instead, and cuts only
-  // decompositions whose action could never apply. The action a method does first
-  // (the first of an ordered network, or its only subtask) runs in the state the
-  // method's precondition is read in, so all of its precondition atoms join, changed
-  // predicates too. (HyperTensioN's pullup extension does the same and more.)
-  void pull_up_static_preconditions(const TaskTree& tasks, std::vector<Expr>& conjuncts) {
-    const auto& d = model_.domain;
-    std::unordered_set<TermId> present;
-    for (const auto& c : conjuncts)
-      if (c.kind == ExprKind::ATOM) present.insert(c.term);
-    const bool first_runs_first = tasks.children.size() == 1 || (tasks.ordered && !tasks.partial());
-    for (std::size_t k = 0; k < tasks.children.size(); ++k) {
-      const TaskTree& t = tasks.children[k];
-      const bool runs_first = k == 0 && first_runs_first;
-      if (!t.is_atom) continue;
-      auto ops = d.operators_by_name.find(t.name);
-      if (ops == d.operators_by_name.end()) continue;
-      const std::vector<TermId> args = terms_.elements(t.task);
-      for (uint32_t index : ops->second) {
-        const Operator& op = d.operators[index];
-        const std::vector<TermId> head = terms_.elements(op.head);
-        if (head.size() != args.size()) continue;
-        std::unordered_map<uint32_t, TermId> binding;
-        for (std::size_t i = 1; i < head.size(); ++i)
-          if (terms_.kind(head[i]) == TermKind::VAR) binding.emplace(terms_.node(head[i]).a, args[i]);
-        auto pull = [&](const Expr& e) {
-          if (e.kind != ExprKind::ATOM || (!runs_first && changed_predicates_.count(e.pred))) return;
-          TermId atom = 0;
-          if (!substitute(e.term, binding, atom) || !present.insert(atom).second) return;
-          Expr pulled = e;
-          pulled.term = atom;
-          pulled.pos = t.pos;
-          conjuncts.push_back(std::move(pulled));
-        };
-        if (op.pre.expr.kind == ExprKind::AND) {
-          for (const auto& c : op.pre.expr.children) pull(c);
-        } else {
-          pull(op.pre.expr);
-        }
-      }
+  // Adds to every method's precondition the conditions below it that hold when it is
+  // applied (lang/hddl_pullup.h): parameters only the subtasks name are then bound from
+  // the state (Satellite's do_mission names neither the satellite nor the instrument),
+  // and a decomposition whose subtasks could not complete is cut where it starts.
+  void pull_up() {
+    auto& d = model_.domain;
+    std::vector<std::vector<Expr>> own(d.methods.size());
+    for (const auto& draft : drafts_) own[draft.method] = draft.conjuncts;
+    const std::vector<PulledConditions> pulled = pull_up_conditions(d, terms_, own);
+    for (const auto& draft : drafts_) {
+      MethodBranch& b = d.methods[draft.method].branches.front();
+      auto with = [&](const std::vector<Expr>& more) {
+        std::vector<Expr> conjuncts = draft.conjuncts;
+        conjuncts.insert(conjuncts.end(), more.begin(), more.end());
+        conjuncts = cheapest_order(std::move(conjuncts), draft.head_vars, terms_);
+        return typed_precondition(draft.params, draft.head_vars, std::move(conjuncts), draft.subtask_vars, draft.pos);
+      };
+      const PulledConditions& p = pulled[draft.method];
+      b.pre = with(p.anywhere);
+      if (p.in_order.size() != p.anywhere.size()) b.pre_in_order = with(p.in_order);
     }
   }
 
   void method(const NodeRef& n, const std::vector<NodeRef>& items) {
     Method m;
     m.pos = n.pos();
-    SymbolId label = name(items[1], "a method name");
+    SymbolId label = declared_name(items[1], "a method name");
     if (!method_names_.insert(label).second) fail(items[1], "method '" + text_of(label) + "' is defined twice");
     Context c(*this, "in method '" + text_of(label) + "'");
     vars_ = &m.vars;
@@ -909,8 +901,13 @@ private:
     std::vector<Expr> conjuncts;
     if (pre) append_conjuncts(expr(*pre), conjuncts);
     if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
-    pull_up_static_preconditions(b.tasks, conjuncts);
-    b.pre = typed_precondition(params, head_vars, std::move(conjuncts), subtask_vars, pre ? pre->pos() : n.pos());
+    const diag::SourcePos pre_pos = pre ? pre->pos() : n.pos();
+    // The conditions pulled up from the subtasks join once every method is read
+    // (pull_up_conditions, at the end of the domain).
+    b.pre = typed_precondition(params, head_vars, conjuncts, subtask_vars, pre_pos);
+    info_.method_preconditions.resize(model_.domain.methods.size());
+    info_.method_preconditions.push_back(b.pre);
+    drafts_.push_back(MethodDraft{static_cast<uint32_t>(model_.domain.methods.size()), params, head_vars, std::move(conjuncts), subtask_vars, pre_pos});
     m.branches.push_back(std::move(b));
     vars_ = nullptr;
     auto& d = model_.domain;
@@ -944,8 +941,11 @@ private:
     std::vector<Expr> conjuncts;
     if (net.constraints) append_conjuncts(expr(*net.constraints), conjuncts);
     b.pre = typed_precondition(params, {}, std::move(conjuncts), subtask_vars, params_node.pos());
+    info_.method_preconditions.resize(d.methods.size());
+    info_.method_preconditions.push_back(b.pre);
     m.branches.push_back(std::move(b));
     info_.task_arity[top] = 0;
+    info_.parameter_types[top];
     d.methods_by_name[top].push_back(static_cast<uint32_t>(d.methods.size()));
     d.methods.push_back(std::move(m));
     TaskTree root;
@@ -1018,6 +1018,16 @@ private:
   std::unordered_map<SymbolId, NodeRef> declaration_nodes_;
   std::unordered_set<SymbolId> method_names_;
   std::vector<NodeRef> id_nodes_;
+  // What a method's precondition is made of, kept until every method is read.
+  struct MethodDraft {
+    uint32_t method;
+    std::vector<std::pair<uint32_t, Typed>> params;
+    std::vector<uint32_t> head_vars;
+    std::vector<Expr> conjuncts;  // its own precondition and constraints
+    std::vector<uint32_t> subtask_vars;
+    diag::SourcePos pos;
+  };
+  std::vector<MethodDraft> drafts_;
 };
 
 void HddlBuilder::domain(const sexpr::Tree& tree) {
@@ -1049,7 +1059,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
     else if (key.is_symbol(":task")) task(items[i], parts);
     else if (key.is_symbol(":action")) {
       if (parts.size() < 2) missing(items[i], "an action name");
-      SymbolId a = name(parts[1], "an action name");
+      SymbolId a = declared_name(parts[1], "an action name");
       if (info_.action_symbol.count(a)) fail(parts[1], "action '" + text_of(a) + "' is defined twice");
       info_.action_symbol[a] = terms_.symbols().intern("!" + text_of(a));
       // Arity from the :parameters field, read again (checked) when the action is built.
@@ -1082,7 +1092,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
         untyped_from = info_.constants.size();
         continue;
       }
-      info_.constants.emplace_back(name(members[k], "a constant name"), object_type());
+      info_.constants.emplace_back(declared_name(members[k], "a constant name"), object_type());
     }
   }
   // Actions before methods (each kept in file order), so that a method can read the
@@ -1091,7 +1101,6 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
     auto parts = items[i].children();
     if (parts[0].is_symbol(":action")) action(items[i], parts);
   }
-  find_changed_predicates();
   for (std::size_t i = 2; i < items.size(); ++i) {
     auto parts = items[i].children();
     if (parts[0].is_symbol(":method")) {
@@ -1099,6 +1108,7 @@ void HddlBuilder::domain(const sexpr::Tree& tree) {
       method(items[i], parts);
     }
   }
+  pull_up();
 }
 
 void HddlBuilder::problem(const sexpr::Tree& tree) {
@@ -1143,7 +1153,7 @@ void HddlBuilder::problem(const sexpr::Tree& tree) {
           untyped.clear();
           continue;
         }
-        untyped.push_back(name(members[k], "an object name"));
+        untyped.push_back(declared_name(members[k], "an object name"));
       }
       for (SymbolId o : untyped) add_type_atoms(o, object_type(), part, seen);
     } else if (key.is_symbol(":htn")) {
@@ -1203,7 +1213,10 @@ void HddlBuilder::problem(const sexpr::Tree& tree) {
 
 }  // namespace
 
-void build_hddl_domain(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { HddlBuilder(model, sink).domain(tree); }
+void build_hddl_domain(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) {
+  model.terms->symbols().set_case_insensitive();
+  HddlBuilder(model, sink).domain(tree);
+}
 void build_hddl_problem(Model& model, const sexpr::Tree& tree, diag::DiagnosticSink& sink) { HddlBuilder(model, sink).problem(tree); }
 
 }  // namespace chop::lang

@@ -8,6 +8,9 @@
 #include <vector>
 
 #include "lang/printer.h"
+#include "search/completeness.h"
+#include "search/memory_use.h"
+#include "search/recursion.h"
 
 namespace chop::search {
 
@@ -181,7 +184,7 @@ struct NodeKeyHash {
 };
 
 // The keys of loop detection: open addressing in one array (linear probing, at most
-// half full), so that a search that has seen millions of nodes frees them in one go
+// three quarters full), so that a search that has seen millions of nodes frees them in one go
 // when it ends (a node-per-key set took seconds to free after a long search, which
 // overran --time-limit) and a lookup touches one cache line. The all-zero key marks an
 // empty slot; a real key that happens to be zero is kept aside in `has_zero_`.
@@ -190,7 +193,7 @@ public:
   // Adds `k`; false if it was there already.
   bool insert(const NodeKey& k) {
     if (is_zero(k)) return !std::exchange(has_zero_, true);
-    if ((size_ + 1) * 2 > slots_.size()) grow();
+    if (too_full(size_ + 1)) grow();
     std::size_t i = slot_of(k);
     for (; !is_zero(slots_[i]); i = (i + 1) & mask_)
       if (slots_[i] == k) return false;
@@ -220,8 +223,14 @@ public:
     slots_[i] = NodeKey{};
     --size_;
   }
+  // The bytes the table the next insert would grow into takes (0 if it would not grow):
+  // the old table is freed once its keys have moved, so growing costs this much more.
+  std::size_t growth_bytes() const { return too_full(size_ + 1) ? (slots_.empty() ? 1024 : slots_.size() * 2) * sizeof(NodeKey) : 0; }
 
 private:
+  // At most three quarters full: a key costs 21 to 43 bytes, and a probe for a key not
+  // there (most are new) scans a few slots of one or two cache lines.
+  bool too_full(std::size_t keys) const { return keys * 4 > slots_.size() * 3; }
   static bool is_zero(const NodeKey& k) { return k.a == 0 && k.b == 0; }
   std::size_t slot_of(const NodeKey& k) const { return static_cast<std::size_t>(k.a ^ (k.b >> 7)) & mask_; }
   void grow() {
@@ -243,7 +252,7 @@ inline uint64_t mix64(uint64_t z) {
   return z ^ (z >> 31);
 }
 // Element families (state atom, protection, task at a position, structure) get distinct tags.
-enum : uint64_t { kAtomTag = 1, kProtectTag = 2, kTaskTag = 3, kListTag = 4 };
+enum : uint64_t { kAtomTag = 1, kProtectTag = 2, kTaskTag = 3, kListTag = 4, kCallTag = 5 };
 inline NodeKey element_key(uint64_t tag, uint64_t x, uint64_t y = 0) {
   uint64_t base = (tag << 60) ^ (x * 0x9E3779B97F4A7C15ull) ^ (y * 0xC2B2AE3D27D4EB4Full);
   return {mix64(base ^ 0x243F6A8885A308D3ull), mix64(base ^ 0x13198A2E03707344ull) * 0xA4093822299F31D1ull + 1};
@@ -330,6 +339,11 @@ private:
   }
 
   bool start_pre(Frame& f, const Precondition& pre, uint32_t nvars);
+  // HDDL: with every task list above the task ordered, the precondition that reads the
+  // conditions its subtasks need further on (lang/hddl_pullup.h).
+  const Precondition& branch_pre(const lang::MethodBranch& b, uint32_t task) const {
+    return b.pre_in_order && net_.node(task).ordered_path ? *b.pre_in_order : b.pre;
+  }
   [[noreturn]] void throw_user_error(const logic::UserFunctionError& e) const;
   bool next_pre(Frame& f);
   void use_solution(Frame& f);
@@ -356,6 +370,7 @@ private:
   bool keep_cheapest(uint32_t part);
   double bound() const;
   bool out_of_time();
+  bool over_memory();
 
   const lang::Model& model_;
   const lang::Domain& domain_;
@@ -379,6 +394,8 @@ private:
   std::vector<PlanStep> steps_;
   double cost_ = 0.0;
   Clock::time_point start_ = Clock::now();
+  Clock::time_point next_memory_check_ = start_;
+  bool hddl_ = model_.domain.language == lang::Language::HDDL;
   bool depth_cut_ = false;
   uint64_t plans_this_part_ = 0;
   Plan streamed_;  // the last plan found, when plans are not kept
@@ -402,6 +419,32 @@ private:
   [[gnu::noinline]] bool repeats_open_decomposition(uint32_t task) const;
   [[gnu::noinline]] void open_decomposition(uint32_t task) { open_decompositions_.emplace(decomposition_key(task), task); }
   [[gnu::noinline]] void close_decomposition(uint32_t task);
+  // prune_task_repeats, HDDL: the recursive calls of the methods under way, by method and
+  // values (search/recursion.h), with the node of the call.
+  std::vector<RecursiveCall> calls_;
+  std::unordered_multimap<NodeKey, uint32_t, NodeKeyHash> open_calls_;
+  // The remembered calls tried since a recursive call last completed (kept across
+  // backtracking), and the calls under way, innermost last, with their frame's depth.
+  std::unordered_set<NodeKey, NodeKeyHash> tried_calls_;
+  std::vector<std::pair<uint32_t, std::size_t>> open_knots_;
+  [[gnu::noinline]] void forget_tried_calls_once_done() {
+    while (!open_knots_.empty() && net_.node(open_knots_.back().first).done) {
+      open_knots_.pop_back();
+      tried_calls_.clear();
+    }
+  }
+  bool marks_call(uint32_t method) const { return method < calls_.size() && calls_[method].subtask != UINT32_MAX; }
+  NodeKey call_key(uint32_t method, uint32_t frame) {
+    const auto& vars = calls_[method].vars;
+    NodeKey k = element_key(kCallTag, method, vars.size());
+    for (uint32_t j = 0; j < vars.size(); ++j) add_key(k, element_key(kCallTag, engine_.resolve_value(frame, vars[j]), j + 1));
+    return k;
+  }
+  [[gnu::noinline]] bool repeats_open_call(uint32_t method, uint32_t frame, uint32_t task);
+  [[gnu::noinline]] void open_call(uint32_t method, uint32_t frame, uint32_t task) {
+    open_calls_.emplace(call_key(method, frame), net_.child(task, calls_[method].subtask));
+  }
+  [[gnu::noinline]] void close_call(uint32_t method, uint32_t frame, uint32_t task);
   bool sequence_ = false;  // totally ordered: the network's key is kept incrementally
   NodeKey state_key_, net_key_;
   uint32_t open_tasks_ = 0;  // sequence_: tasks left in the network
@@ -413,6 +456,12 @@ private:
   state::BigVector<NodeKey> path_;  // per stack depth: the key its node put on on_path_
   KeySet on_path_;
   bool repeats_on_path(uint32_t scope);
+  // Whether the key table, about to double, would take the process past its memory
+  // limit: the search stops before, not after (a doubling would overshoot it by half).
+  [[gnu::noinline]] bool keys_would_pass_memory_limit() const {
+    const std::size_t more = on_path_.growth_bytes();
+    return more != 0 && resident_bytes() + more > limits_.memory_limit_bytes;
+  }
   NodeKey network_key() const;
   Saved& saved_at_top() {
     if (saved_.size() < stack_.size()) saved_.resize(stack_.size());
@@ -504,6 +553,28 @@ bool Search::repeats_open_decomposition(uint32_t task) const {
   return false;
 }
 
+// Whether `task`, about to be decomposed by `method` with these values, lies inside the
+// recursive call of the same method with the same values, still under way.
+bool Search::repeats_open_call(uint32_t method, uint32_t frame, uint32_t task) {
+  auto [from, to] = open_calls_.equal_range(call_key(method, frame));
+  for (auto it = from; it != to; ++it) {
+    if (net_.node(it->second).done) continue;
+    for (uint32_t a = task; a != kNone; a = net_.node(a).tree_parent)
+      if (a == it->second) return true;
+  }
+  return false;
+}
+
+void Search::close_call(uint32_t method, uint32_t frame, uint32_t task) {
+  const uint32_t call = net_.child(task, calls_[method].subtask);
+  auto [from, to] = open_calls_.equal_range(call_key(method, frame));
+  for (auto it = from; it != to; ++it)
+    if (it->second == call) {
+      open_calls_.erase(it);
+      return;
+    }
+}
+
 void Search::close_decomposition(uint32_t task) {
   auto [from, to] = open_decompositions_.equal_range(decomposition_key(task));
   for (auto it = from; it != to; ++it)
@@ -584,6 +655,14 @@ void Search::list_candidates(const Frame& f) {
 bool Search::out_of_time() {
   if (limits_.time_limit_seconds <= 0) return false;
   return std::chrono::duration<double>(Clock::now() - start_).count() > limits_.time_limit_seconds;
+}
+
+// Every few milliseconds, whether the process has passed its memory limit.
+bool Search::over_memory() {
+  const auto now = Clock::now();
+  if (now < next_memory_check_) return false;
+  next_memory_check_ = now + std::chrono::milliseconds(5);
+  return resident_bytes() > limits_.memory_limit_bytes;
 }
 
 bool Search::start_pre(Frame& f, const Precondition& pre, uint32_t nvars) {
@@ -843,6 +922,13 @@ bool Search::run(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, 
   task_repeats_ = loops_ && limits_.prune_task_repeats.value_or(false);
   prune_ = limits_.prune_unreachable.value_or(false);
   if (prune_) reach_ = analyse_reachability(domain_, terms_, atoms);
+  if (task_repeats_ && hddl_) {
+    std::vector<TermId> roots;
+    problem_tasks(tasks, roots);
+    std::vector<lang::SymbolId> names;
+    for (TermId t : roots) names.push_back(terms_.symbol_of(terms_.head(t)));
+    calls_ = find_recursive_calls(domain_, terms_, names);
+  }
   if (!held_atoms) {
     for (TermId a : atoms)
       if (state_.add(a) && loops_) add_key(state_key_, element_key(kAtomTag, a));
@@ -881,9 +967,15 @@ bool Search::search_loop(uint32_t part) {
   while (!stack_.empty()) {
     // The clock is read every 256 steps (a step is well under a microsecond to a few
     // microseconds): often enough that the limit holds to a few milliseconds.
-    if ((++ticks & 255) == 0 && out_of_time()) {
-      result_.status = SearchStatus::TIME_LIMIT;
-      return false;
+    if ((++ticks & 255) == 0) {
+      if (out_of_time()) {
+        result_.status = SearchStatus::TIME_LIMIT;
+        return false;
+      }
+      if (limits_.memory_limit_bytes && over_memory()) {
+        result_.status = SearchStatus::MEMORY_LIMIT;
+        return false;
+      }
     }
     Frame& f = stack_.back();
     switch (f.phase) {
@@ -905,6 +997,10 @@ bool Search::search_loop(uint32_t part) {
           f.scope = net_.root();
           net_.first_tasks(f.scope, scratch_);
         }
+        // SHOP2's order: the choice after a decomposition is among its subtasks. With a
+        // list that is not ordered above it, other tasks may be ready, and HDDL would
+        // let them come first (search/completeness.h).
+        if (hddl_ && f.scope != net_.root() && !net_.node(f.scope).ordered_path) ++result_.stats.scope_limited;
         if (scratch_.empty() && goal_ && !goal_holds(*goal_, goal_vars_)) {
           ++result_.stats.goal_rejections;
           ++result_.stats.backtracks;
@@ -924,6 +1020,11 @@ bool Search::search_loop(uint32_t part) {
           if (wanted != 0 && plans_this_part_ >= wanted) return true;
           stack_.pop_back();
           break;
+        }
+        if (kExtras && !open_knots_.empty()) forget_tried_calls_once_done();
+        if (loops_ && limits_.memory_limit_bytes && keys_would_pass_memory_limit()) {
+          result_.status = SearchStatus::MEMORY_LIMIT;
+          return false;
         }
         if (loops_ && repeats_on_path(f.scope)) {
           ++result_.stats.loops_pruned;
@@ -1048,6 +1149,7 @@ bool Search::search_loop(uint32_t part) {
         }
         if (kExtras && task_repeats_ && f.alt == 0 && repeats_open_decomposition(f.task)) {
           ++result_.stats.loops_pruned;
+          ++result_.stats.task_repeats_pruned;
           f.phase = Phase::NEXT_CANDIDATE;
           break;
         }
@@ -1084,7 +1186,7 @@ bool Search::search_loop(uint32_t part) {
             break;
           }
         }
-        if (start_pre(f, m.branches[f.branch].pre, m.vars.count())) f.phase = Phase::M_EXPAND;
+        if (start_pre(f, branch_pre(m.branches[f.branch], f.task), m.vars.count())) f.phase = Phase::M_EXPAND;
         else ++f.branch;
         break;
       }
@@ -1099,18 +1201,37 @@ bool Search::search_loop(uint32_t part) {
           f.phase = Phase::M_BRANCH;
           break;
         }
+        if (kExtras && task_repeats_ && marks_call(mi) &&
+            ((calls_[mi].remembered && tried_calls_.count(call_key(mi, f.frame))) || repeats_open_call(mi, f.frame, f.task))) {
+          ++result_.stats.loops_pruned;
+          ++result_.stats.task_repeats_pruned;
+          f.phase = Phase::M_NEXT;
+          break;
+        }
         instantiated_.clear();
         instantiate(subtasks, f.frame, instantiated_);
         if (kExtras && loops_) loops_expand(f.task);
         if (kExtras && task_repeats_) open_decomposition(f.task);
         f.net_mark = net_.mark();
         net_.expand(f.task, subtasks, instantiated_, mi, f.branch, limits_.compat == Compat::JSHOP2);
+        if (kExtras && task_repeats_ && marks_call(mi)) {
+          open_call(mi, f.frame, f.task);
+          if (calls_[mi].remembered) {
+            tried_calls_.insert(call_key(mi, f.frame));
+            open_knots_.emplace_back(net_.child(f.task, calls_[mi].subtask), stack_.size());
+          }
+        }
         f.phase = Phase::M_CHILD_DONE;
         push_child(f.task);
         break;
       }
       case Phase::M_CHILD_DONE: {
         f.found = true;
+        if (kExtras && task_repeats_) {
+          const uint32_t mi = (*methods_of(net_.node(f.task).name))[f.alt];
+          if (marks_call(mi)) close_call(mi, f.frame, f.task);
+          if (!open_knots_.empty() && open_knots_.back().second == stack_.size()) open_knots_.pop_back();
+        }
         net_.undo_to(f.net_mark);
         if (kExtras && task_repeats_) close_decomposition(f.task);
         if (kExtras && loops_) loops_restore_net();
@@ -1242,6 +1363,8 @@ SearchResult deepening(const lang::Model& model, const logic::FunctionTable& fun
     total.loops_pruned += r.stats.loops_pruned;
     total.unreachable_pruned += r.stats.unreachable_pruned;
     total.goal_rejections += r.stats.goal_rejections;
+    total.task_repeats_pruned += r.stats.task_repeats_pruned;
+    total.scope_limited += r.stats.scope_limited;
     ++total.iterations;
     // DEPTH_LIMIT: a branch was cut and fewer plans than asked for were found.
     if (r.status != SearchStatus::DEPTH_LIMIT || last_bound) break;
@@ -1268,8 +1391,10 @@ SearchResult Planner::plan_part(const std::vector<TermId>& atoms, const lang::Ta
 SearchResult Planner::plan_part_on(const std::vector<TermId>& atoms, const lang::TaskTree& tasks, const SearchLimits& limits, uint32_t part,
                                    const lang::Expr* goal, uint32_t goal_vars, state::ReusableState* kept) {
   SearchLimits l = resolve_search_defaults(limits, model_);
-  if (*l.strategy == SearchStrategy::ITERATIVE_DEEPENING) return deepening(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars, kept);
-  return one_pass(model_, functions_, atoms, tasks, l, part, on_plan, goal, goal_vars, kept);
+  return search_completing(l, [&](const SearchLimits& x) {
+    if (*x.strategy == SearchStrategy::ITERATIVE_DEEPENING) return deepening(model_, functions_, atoms, tasks, x, part, on_plan, goal, goal_vars, kept);
+    return one_pass(model_, functions_, atoms, tasks, x, part, on_plan, goal, goal_vars, kept);
+  });
 }
 
 SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& limits) {
@@ -1299,9 +1424,12 @@ SearchResult Planner::plan(const lang::Problem& problem, const SearchLimits& lim
     total.stats.satisfier_checks += r.stats.satisfier_checks;
     total.stats.max_depth = std::max(total.stats.max_depth, r.stats.max_depth);
     total.stats.goal_rejections += r.stats.goal_rejections;
+    total.stats.task_repeats_pruned += r.stats.task_repeats_pruned;
+    total.stats.scope_limited += r.stats.scope_limited;
+    total.stats.researches += r.stats.researches;
     if (r.status != SearchStatus::COMPLETE) {
       total.status = r.status;
-      if (r.status != SearchStatus::DEPTH_LIMIT) break;
+      if (r.status != SearchStatus::DEPTH_LIMIT && r.status != SearchStatus::INCOMPLETE) break;
     }
   }
   total.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
