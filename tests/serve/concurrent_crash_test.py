@@ -139,10 +139,11 @@ def main():
     if kills < KILLS:
         failures.append(f"only {kills} kills")
     replay = subprocess.run([TOOL, "run", *home_args(), "--journal", srv.journal, "--format", "json"], capture_output=True, text=True)
-    if replay.returncode != 0 or not replay.stdout:
-        failures.append("chop run --journal: " + replay.stderr)
+    replayed = json.loads(replay.stdout)["schedules"][0]["requests"] if replay.returncode in (0, 1) and replay.stdout else None
+    # chop run exits 1 when some request was impossible, and only then.
+    if replayed is None or replay.returncode != (1 if any(r["status"] == "impossible" for r in replayed) else 0):
+        failures.append(f"chop run --journal: exit {replay.returncode} " + replay.stderr)
     else:
-        replayed = json.loads(replay.stdout)["schedules"][0]["requests"]
         if [(r["request"], r["task"], r["status"]) for r in replayed] != [(r["request"], r["task"], r["status"]) for r in state["rows"]]:
             failures.append("chop run --journal gives another schedule than the server had")
     print(f"concurrent crash test: {kills} kills (SIGKILL), {CLIENTS} clients and a robot, {srv.calls} calls, {srv.retries} retried; "
