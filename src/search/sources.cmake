@@ -8,6 +8,7 @@ target_sources(chop PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/completeness.cpp
   ${CMAKE_CURRENT_LIST_DIR}/memory_use.cpp
   ${CMAKE_CURRENT_LIST_DIR}/recursion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reachability.cpp
 )
 # The search loop is compiled twice (with and without the search additions); GCC's unit
 # growth limit would otherwise stop inlining the task network's accessors into both.
