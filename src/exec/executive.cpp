@@ -23,14 +23,6 @@ bool parse_order(std::string_view name, Order& out) {
   return true;
 }
 
-namespace {
-
-bool is_task_term(const lang::TermStore& ts, TermId t) {
-  return ts.kind(t) == lang::TermKind::CONS && ts.kind(ts.head(t)) == lang::TermKind::SYMBOL && ts.ground(t);
-}
-
-}  // namespace
-
 Executive::Executive(const lang::Model& model, const logic::FunctionTable& functions, const priority::PriorityTable* table,
                      std::vector<TermId> initial_world, ExecutiveOptions options)
     : model_(model), functions_(functions), table_(table), options_(std::move(options)), planner_(model, functions), world_(std::move(initial_world)) {
@@ -77,19 +69,7 @@ uint32_t Executive::submit(TermId task, double time, double deadline) {
   r.deadline = deadline;
   r.work = {task};
   const lang::TermStore& ts = *model_.terms;
-  std::string detail;
-  if (table_ && is_task_term(ts, task)) {
-    priority::TaskPriority p = table_->find(model_.name(ts.symbol_of(ts.head(task))));
-    if (p.category) {
-      r.category = p.category->name;
-      r.rank = p.category->rank;
-      r.table_time = p.entry->time;
-      r.preempts = options_.preempt_rank > 0 && r.rank <= options_.preempt_rank;
-      detail = " [" + r.category + ", rank " + std::to_string(r.rank) + ", time " + fmt_time(r.table_time) + "]";
-    }
-  }
-  if (detail.empty()) detail = " [not in the priority table]";
-  if (deadline >= 0) detail += ", deadline " + fmt_time(deadline);
+  std::string detail = classify_request(r, model_, table_, options_.preempt_rank);
   uint32_t id = requests_.add(std::move(r)).id;
   add_log(time, LogKind::ARRIVE, static_cast<int>(id), text(task) + " arrives" + detail);
   if (!is_task_term(ts, task)) {
@@ -272,7 +252,7 @@ std::vector<Executive::PlannedStep> Executive::planned_steps() const {
 
 bool Executive::before(const Request& a, const Request& b) const {
   if (options_.policy == Policy::PRIORITY) {
-    int ra = a.rank > 0 ? a.rank : INT_MAX, rb = b.rank > 0 ? b.rank : INT_MAX;
+    int ra = rank_key(a), rb = rank_key(b);
     if (ra != rb) return ra < rb;
     if (a.table_time != b.table_time) return a.table_time < b.table_time;
   }
@@ -444,7 +424,7 @@ void Executive::replan(double time) {
   bool kept = false;  // the front of `order` keeps the robot
   if (options_.policy != Policy::JSHOP2 && current_ >= 0) {
     Request& cur = requests_[static_cast<uint32_t>(current_)];
-    int cur_rank = cur.rank > 0 ? cur.rank : INT_MAX;
+    int cur_rank = rank_key(cur);
     const Request* by = nullptr;
     // The first emergency that plans from the world as it is takes the robot; one that
     // does not is reported impossible here (it would run first, from this same world).
@@ -512,7 +492,7 @@ void Executive::replan(double time) {
 
 void Executive::take_choice(std::vector<uint32_t>& order, double time) {
   if (order.size() < 2) return;
-  auto key = [&](uint32_t r) { return requests_[r].rank > 0 ? requests_[r].rank : INT_MAX; };
+  auto key = [&](uint32_t r) { return rank_key(requests_[r]); };
   std::vector<uint32_t> candidates;
   for (uint32_t r : order) {
     if (key(r) != key(order[0])) break;

@@ -15,12 +15,6 @@ const char* fleet_policy_name(FleetPolicy p) { return p == FleetPolicy::QUICKEST
 
 namespace {
 
-bool is_task_term(const lang::TermStore& ts, TermId t) {
-  return ts.kind(t) == lang::TermKind::CONS && ts.kind(ts.head(t)) == lang::TermKind::SYMBOL && ts.ground(t);
-}
-
-int rank_key(const Request& q) { return q.rank > 0 ? q.rank : INT_MAX; }
-
 bool all_steps_done(const Segment& s) { return s.last_step[0] < static_cast<int>(s.executed); }
 
 }  // namespace
@@ -96,19 +90,7 @@ uint32_t Fleet::submit(TermId task, double time, double deadline, int pinned) {
   r.deadline = deadline;
   r.work = {task};
   const lang::TermStore& ts = *model_.terms;
-  std::string detail;
-  if (table_ && is_task_term(ts, task)) {
-    priority::TaskPriority p = table_->find(model_.name(ts.symbol_of(ts.head(task))));
-    if (p.category) {
-      r.category = p.category->name;
-      r.rank = p.category->rank;
-      r.table_time = p.entry->time;
-      r.preempts = options_.base.preempt_rank > 0 && r.rank <= options_.base.preempt_rank;
-      detail = " [" + r.category + ", rank " + std::to_string(r.rank) + ", time " + fmt_time(r.table_time) + "]";
-    }
-  }
-  if (detail.empty()) detail = " [not in the priority table]";
-  if (deadline >= 0) detail += ", deadline " + fmt_time(deadline);
+  std::string detail = classify_request(r, model_, table_, options_.base.preempt_rank);
   if (pinned >= 0) detail += ", for " + roster_.robots[static_cast<std::size_t>(pinned)].text + " only";
   uint32_t id = requests_.add(std::move(r)).id;
   add_log(time, LogKind::ARRIVE, static_cast<int>(id), text(task) + " arrives" + detail);

@@ -35,8 +35,6 @@ struct Fleet::Candidate {
 
 namespace {
 
-int rank_key(const Request& q) { return q.rank > 0 ? q.rank : INT_MAX; }
-
 Segment segment_for(uint32_t request, search::Plan plan) {
   Segment s;
   s.requests = {request};

@@ -175,4 +175,25 @@ void finish_schedule(ExecSchedule& schedule, const ScheduleTotals& retired, std:
   if (tot.done) tot.mean_response = tot.total_response / static_cast<double>(tot.done);
 }
 
+bool is_task_term(const lang::TermStore& ts, lang::TermId t) {
+  return ts.kind(t) == lang::TermKind::CONS && ts.kind(ts.head(t)) == lang::TermKind::SYMBOL && ts.ground(t);
+}
+
+std::string classify_request(Request& r, const lang::Model& model, const priority::PriorityTable* table, int preempt_rank) {
+  const lang::TermStore& ts = *model.terms;
+  std::string detail = " [not in the priority table]";
+  if (table && is_task_term(ts, r.task)) {
+    priority::TaskPriority p = table->find(model.name(ts.symbol_of(ts.head(r.task))));
+    if (p.category) {
+      r.category = p.category->name;
+      r.rank = p.category->rank;
+      r.table_time = p.entry->time;
+      r.preempts = preempt_rank > 0 && r.rank <= preempt_rank;
+      detail = " [" + r.category + ", rank " + std::to_string(r.rank) + ", time " + fmt_time(r.table_time) + "]";
+    }
+  }
+  if (r.deadline >= 0) detail += ", deadline " + fmt_time(r.deadline);
+  return detail;
+}
+
 }  // namespace chop::exec

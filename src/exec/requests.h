@@ -4,6 +4,7 @@
 // fleet (exec/fleet.h).
 #pragma once
 
+#include <climits>
 #include <cstdint>
 #include <deque>
 #include <iterator>
@@ -195,5 +196,17 @@ void finish_schedule(ExecSchedule& schedule, const ScheduleTotals& retired, std:
 // Times in the log to the millisecond: a live robot's clock gives 19.559927806, which no
 // one reading the log wants.
 std::string fmt_time(double t);
+
+// The rank a request is ordered by: its category's, or after every category when the
+// table does not list it.
+inline int rank_key(const Request& q) { return q.rank > 0 ? q.rank : INT_MAX; }
+
+// Whether `t` is a ground task atom, (name args...), that a request can ask for.
+bool is_task_term(const lang::TermStore& ts, lang::TermId t);
+
+// Fills a new request's category, rank, table time and whether it preempts (its rank at or
+// under `preempt_rank`) from `table`, and returns the arrival line's detail:
+// " [daily, rank 3, time 10]" or " [not in the priority table]", then ", deadline T".
+std::string classify_request(Request& r, const lang::Model& model, const priority::PriorityTable* table, int preempt_rank);
 
 }  // namespace chop::exec
